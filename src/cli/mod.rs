@@ -201,6 +201,12 @@ pub enum Command {
         #[arg(long, default_value_t = 3)]
         repeats: usize,
     },
+    /// Serve the language server protocol on stdin/stdout (for editors; see lsp/README.md).
+    Lsp {
+        /// Accepted for editors that pass it; stdio is the only transport.
+        #[arg(long)]
+        stdio: bool,
+    },
     /// Run a benchmark and write a Markdown report.
     Bench {
         #[command(subcommand)]
@@ -303,6 +309,13 @@ pub fn run(cli: Cli) -> i32 {
             verify::run(verify::VerifyOptions { scene, include_paths: include, edits, seed, backend, json, threads })
         }
         Command::Profile { include, file, shader, json } => analyze::run_profile(include, file, shader, json),
+        Command::Lsp { stdio: _ } => match lsp::run_stdio() {
+            Ok(()) => 0,
+            Err(e) => {
+                eprintln!("relit lsp: {e}");
+                1
+            }
+        },
         Command::Bench { which: BenchKind::Frontend { include, iterations, out, files } } => {
             bench::run(bench::BenchOptions { include_paths: include, files, iterations, out })
         }
