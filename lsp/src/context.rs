@@ -1,7 +1,8 @@
 //! What a feature needs to answer a request about one file: the database (a snapshot on a worker thread), the
 //! file, its URI and a line map in the negotiated position encoding.
 
-use db::{RootDatabase, SourceFile};
+use db::{RootDatabase, ShaderLoc, SourceFile};
+use syntax::{FileRange, TextRange};
 use lsp_types::Uri;
 
 use crate::convert::{LineMap, PositionEncoding, uri_from_path};
@@ -41,5 +42,19 @@ impl<'a> FileCtx<'a> {
     /// The database file of a compiler `FileId` (ranges from the preprocessor name files by id).
     pub fn file_of(&self, id: syntax::FileId) -> Option<SourceFile> {
         self.db.file(id)
+    }
+
+    /// The shaders the file defines, with their names (in source order of the preprocessed text).
+    pub fn shaders(&self) -> Vec<(ShaderLoc<'a>, smol_str::SmolStr)> {
+        let tree = db::file_item_tree(self.db, self.file);
+        db::shaders(self.db, self.file).iter().zip(&tree.shaders).map(|(&loc, sig)| (loc, sig.name.clone())).collect()
+    }
+
+    /// Maps a range of a shader's HIR source map (its synthetic tree) to the text the user wrote (a macro's
+    /// expansion lands on its invocation).
+    pub fn user_range(&self, loc: ShaderLoc<'a>, range: TextRange) -> FileRange {
+        let offsets = db::shader_offsets(self.db, loc);
+        let expansion = &db::preprocessed(self.db, self.file).expansion;
+        expansion.source_map().to_file_range(offsets.to_parsed(range))
     }
 }
