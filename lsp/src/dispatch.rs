@@ -36,6 +36,10 @@ pub fn document_of(request: &Request) -> Option<String> {
     Some(doc.to_string())
 }
 
+/// A request that panics on purpose when `RELIT_LSP_TEST_PANIC` is set: the protocol tests' proof that a panic in
+/// one request is caught and the server keeps serving.
+const TEST_PANIC: &str = "relit/testPanic";
+
 /// Whether the method is one `answer` handles.
 pub fn is_read_only(method: &str) -> bool {
     matches!(
@@ -52,6 +56,7 @@ pub fn is_read_only(method: &str) -> bool {
             | req::Completion::METHOD
             | req::SignatureHelpRequest::METHOD
             | req::FoldingRangeRequest::METHOD
+            | TEST_PANIC
     )
 }
 
@@ -153,6 +158,7 @@ fn route(ctx: &FileCtx<'_>, shared: &Shared, request: Request) -> Result<Value, 
             json(completion::signature_help(ctx, p.text_document_position_params.position))
         }
         req::FoldingRangeRequest::METHOD => json(folding::folding_ranges(ctx)),
+        TEST_PANIC if std::env::var_os("RELIT_LSP_TEST_PANIC").is_some() => panic!("a deliberate panic ({TEST_PANIC})"),
         other => Err(format!("relit lsp does not answer `{other}`")),
     }
 }

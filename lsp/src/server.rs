@@ -215,6 +215,11 @@ impl Server {
     fn handle_task(&mut self, task: Task) {
         match task {
             Task::Response(response) => {
+                if let Err(error) = &response.response_result
+                    && error.code == ErrorCode::InternalError as i32
+                {
+                    self.log(&error.message);
+                }
                 // A cancelled request was answered already.
                 if self.in_flight.remove(&response.id) {
                     self.send(response.into());

@@ -37,6 +37,13 @@ pub fn load_inputs(db: &mut RootDatabase, paths: &[PathBuf]) -> Vec<Input> {
         .collect()
 }
 
+/// The shader files under a folder (sorted, recursive).
+pub fn shader_files(dir: &Path) -> Vec<PathBuf> {
+    let mut files = Vec::new();
+    collect_shaders(dir, &mut files);
+    files
+}
+
 fn collect_shaders(dir: &Path, out: &mut Vec<PathBuf>) {
     let Ok(entries) = std::fs::read_dir(dir) else { return };
     let mut entries: Vec<PathBuf> = entries.filter_map(|e| e.ok().map(|e| e.path())).collect();

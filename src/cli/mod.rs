@@ -3,6 +3,7 @@
 pub mod analyze;
 pub mod bench;
 pub mod bench_analysis;
+pub mod bench_lsp;
 pub mod bench_render;
 pub mod check;
 pub mod demo;
@@ -253,6 +254,27 @@ pub enum BenchKind {
         #[arg(required = true, value_name = "FILE")]
         files: Vec<PathBuf>,
     },
+    /// Language-server latencies through the protocol: tokens after a one-character edit, the editable toggle to
+    /// refreshed tokens, and memory with the whole corpus open.
+    Lsp {
+        #[arg(short = 'I', value_name = "DIR", default_value = "corpus/shaders/include")]
+        include: Vec<PathBuf>,
+        #[arg(long, default_value_t = 50)]
+        iterations: usize,
+        #[arg(long, default_value = "target/bench/lsp.md")]
+        out: PathBuf,
+        /// The shader edited (default: the corpus' 500-line light).
+        #[arg(long, default_value = "corpus/shaders/library/studio_a/uberlight_big.sl")]
+        shader: PathBuf,
+        /// The surface whose parameter is toggled.
+        #[arg(long, default_value = "corpus/shaders/standard/plastic.sl")]
+        surface: PathBuf,
+        #[arg(long, default_value = "Kd")]
+        parameter: String,
+        /// The folder of shaders opened at once for the memory figure.
+        #[arg(long, default_value = "corpus/shaders")]
+        corpus: PathBuf,
+    },
 }
 
 pub fn run(cli: Cli) -> i32 {
@@ -322,6 +344,17 @@ pub fn run(cli: Cli) -> i32 {
         Command::Bench { which: BenchKind::Render { scene, include, iterations, out } } => {
             bench_render::run(bench_render::RenderBenchOptions { scene, include_paths: include, iterations, out })
         }
+        Command::Bench {
+            which: BenchKind::Lsp { include, iterations, out, shader, surface, parameter, corpus },
+        } => bench_lsp::run(bench_lsp::LspBenchOptions {
+            include_paths: include,
+            iterations,
+            out,
+            shader,
+            surface,
+            parameter,
+            corpus,
+        }),
         Command::Bench { which: BenchKind::Analysis { include, iterations, out, files } } => {
             bench_analysis::run(bench_analysis::AnalysisBenchOptions { include_paths: include, files, iterations, out })
         }
