@@ -215,13 +215,15 @@ fn include_paths_come_from_initialization_options_workspace_configuration_and_re
     client.notify("workspace/didChangeConfiguration", json!({ "settings": {} }));
     let uri = uri(&dir.join("s.sl"));
     client.open(&uri, shader);
-    let diagnostics = loop {
-        let diagnostics = client.diagnostics(&uri, 1);
-        // Configuration may arrive after the first publication; the server publishes again when it does.
-        if errors(&diagnostics).is_empty() || client.server_requests.iter().filter(|m| *m == "workspace/configuration").count() >= 2 {
-            break diagnostics;
+    // The first publication may come before the client's configuration arrives; the server publishes again when
+    // it does, and one of the next few publications must be clean.
+    let mut diagnostics = client.diagnostics(&uri, 1);
+    for _ in 0..4 {
+        if errors(&diagnostics).is_empty() {
+            break;
         }
-    };
+        diagnostics = client.diagnostics(&uri, 1);
+    }
     assert!(errors(&diagnostics).is_empty(), "{diagnostics:#?}");
     client.shutdown();
     std::fs::remove_dir_all(&dir).ok();

@@ -181,8 +181,8 @@ mod tests {
         let text = "/* é𝄞 */ x\r\ny = 1;\rz";
         map(text, PositionEncoding::Utf16, |m| {
             let x = TextSize::from(text.find('x').unwrap() as u32);
-            assert_eq!(m.position(x), Position { line: 0, character: 9 });
-            assert_eq!(m.offset(Position { line: 0, character: 9 }), x);
+            assert_eq!(m.position(x), Position { line: 0, character: 10 });
+            assert_eq!(m.offset(Position { line: 0, character: 10 }), x);
             let y = TextSize::from(text.find('y').unwrap() as u32);
             assert_eq!(m.position(y), Position { line: 1, character: 0 });
             let z = TextSize::from(text.find('z').unwrap() as u32);
