@@ -2,8 +2,8 @@
 //! file, its URI and a line map in the negotiated position encoding.
 
 use db::{RootDatabase, ShaderLoc, SourceFile};
-use syntax::{FileRange, TextRange};
 use lsp_types::Uri;
+use syntax::{FileRange, TextRange};
 
 use crate::convert::{LineMap, PositionEncoding, uri_from_path};
 
@@ -54,7 +54,8 @@ impl<'a> FileCtx<'a> {
     /// expansion lands on its invocation).
     pub fn user_range(&self, loc: ShaderLoc<'a>, range: TextRange) -> FileRange {
         let offsets = db::shader_offsets(self.db, loc);
-        let expansion = &db::preprocessed(self.db, self.file).expansion;
+        // The shader's own file: for a header, the shader that includes it lives elsewhere.
+        let expansion = &db::preprocessed(self.db, *loc.file(self.db)).expansion;
         expansion.source_map().to_file_range(offsets.to_parsed(range))
     }
 }

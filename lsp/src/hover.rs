@@ -22,15 +22,56 @@ use locate::Target;
 
 pub fn hover(ctx: &FileCtx<'_>, position: Position) -> Option<Hover> {
     let offset = ctx.lines().offset(position);
+    if let Some((range, value)) = light_loop_hover(ctx, offset) {
+        return Some(markdown(ctx, range, value));
+    }
     let (loc, target) = locate::target_at(ctx, offset)?;
     let value = match &target {
         Target::Expr { range, group, root, written } => expr_hover(ctx, loc, *range, group, *root, *written),
         Target::Decl { var, .. } => decl_hover(ctx, loc, *var),
     };
-    Some(Hover {
+    Some(markdown(ctx, target.range(), value))
+}
+
+fn markdown(ctx: &FileCtx<'_>, range: TextRange, value: String) -> Hover {
+    Hover {
         contents: HoverContents::Markup(MarkupContent { kind: MarkupKind::Markdown, value }),
-        range: Some(ctx.lines().range(target.range())),
-    })
+        range: Some(ctx.lines().range(range)),
+    }
+}
+
+/// The hover of a light loop's keyword (`illuminance`, `illuminate`, `solar`): a statement, not an expression, so
+/// it says whether anything in the loop is recomputed per light edit, and how much of the loop is.
+fn light_loop_hover(ctx: &FileCtx<'_>, offset: syntax::TextSize) -> Option<(TextRange, String)> {
+    use syntax::SyntaxKind::*;
+    let root = db::file_syntax(ctx.db, ctx.file).syntax();
+    let token = root.token_at_offset(offset).find(|t| matches!(t.kind(), ILLUMINANCE_KW | ILLUMINATE_KW | SOLAR_KW))?;
+    let stmt = token.parent().filter(|p| matches!(p.kind(), ILLUMINANCE_STMT | ILLUMINATE_STMT | SOLAR_STMT))?;
+    let within = stmt.text_range();
+    let file_id = *ctx.file.id(ctx.db);
+    let (mut inside, mut dynamic) = (0usize, 0usize);
+    for (loc, _) in ctx.shaders() {
+        for e in db::annotated_exprs(ctx.db, ctx.db.analysis_request(loc, true)) {
+            if e.range.file == file_id && !e.range.range.is_empty() && within.contains_range(e.range.range) {
+                inside += 1;
+                dynamic += usize::from(e.dynamic);
+            }
+        }
+    }
+    let keyword = token.text();
+    let mut out = String::new();
+    code_block(&mut out, &format!("{keyword}(…) {{ … }}"));
+    let status = if dynamic > 0 {
+        format!(
+            "**Dynamic** light loop: its body runs once per light, and {dynamic} of its {inside} expressions depend              on the lights or an editable parameter, so a light edit re-runs them."
+        )
+    } else {
+        format!(
+            "**Static** light loop: none of its {inside} expressions depends on the lights or an editable parameter."
+        )
+    };
+    paragraph(&mut out, &status);
+    Some((token.text_range(), out))
 }
 
 /// The hover of an expression: a code block with the expression and its type, then one paragraph per fact.

@@ -91,7 +91,9 @@ pub struct ShaderOffsets {
 impl ShaderOffsets {
     /// Maps a range of the synthetic tree to the parsed text.
     pub fn to_parsed(&self, range: TextRange) -> TextRange {
-        let piece = self.pieces.iter().rev().find(|(synthetic, _, _)| *synthetic <= range.start());
+        // Pieces are sorted by their synthetic start (one per function of the file: binary search).
+        let after = self.pieces.partition_point(|(synthetic, _, _)| *synthetic <= range.start());
+        let piece = after.checked_sub(1).map(|i| &self.pieces[i]);
         match piece {
             Some(&(synthetic, parsed, len)) => {
                 let start = parsed + (range.start() - synthetic);
@@ -164,4 +166,28 @@ pub fn check_shader<'db>(db: &'db dyn salsa::Database, loc: ShaderLoc<'db>) -> A
 #[salsa::tracked(returns(ref))]
 pub fn line_index(db: &dyn salsa::Database, file: SourceFile) -> syntax::LineIndex {
     syntax::LineIndex::new(&file.text(db).text)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn synthetic_ranges_map_into_their_piece_and_clamp_at_its_end() {
+        let at = |n: u32| TextSize::from(n);
+        let offsets =
+            ShaderOffsets { pieces: vec![(at(0), at(10), at(5)), (at(5), at(40), at(20)), (at(25), at(90), at(3))] };
+        let cases = [
+            ((0, 2), (10, 12)),
+            ((4, 3), (14, 15)),
+            ((5, 0), (40, 40)),
+            ((7, 30), (42, 60)),
+            ((25, 3), (90, 93)),
+            ((27, 9), (92, 93)),
+        ];
+        for ((start, len), (from, to)) in cases {
+            let range = TextRange::at(at(start), at(len));
+            assert_eq!(offsets.to_parsed(range), TextRange::new(at(from), at(to)), "{range:?}");
+        }
+    }
 }

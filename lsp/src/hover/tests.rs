@@ -206,3 +206,13 @@ fn corpus_plastic_hovers() {
     }
     insta::assert_snapshot!("corpus_plastic", out);
 }
+
+#[test]
+fn a_light_loop_keyword_says_whether_its_body_is_recomputed() {
+    let text = "surface s(float Kd = 1) {\n    color c = 0;\n    illumin$0ance(P, N, PI / 2) { c += Cl * Kd; }\n    Ci = c;\n}\n";
+    let hover = hover_at(text).expect("a hover on the loop");
+    assert!(hover.contains("**Dynamic** light loop"), "{hover}");
+    let empty = "surface s() {\n    illumin$0ance(P) { }\n    Ci = 1;\n}\n";
+    let hover = hover_at(empty).expect("a hover on the empty loop");
+    assert!(hover.contains("**Static** light loop"), "{hover}");
+}

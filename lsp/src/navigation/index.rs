@@ -163,7 +163,7 @@ impl<'a> Builder<'_, 'a> {
         // (the range a declaration is known by, the range of its name's token where that token spells it). A name
         // no text spells (pasted by `##`) is declared where the macro invocation that made it stands.
         let place = |builder: &mut Self, range: TextRange, name: &str| {
-            let parsed = to_parsed(offsets, range);
+            let parsed = offsets.to_parsed(range);
             let origin = map.origin_at(parsed.start());
             let token = FileRange { file: origin.file, range: origin.range };
             let written = builder.spells(token, name).then_some(token);
@@ -284,20 +284,6 @@ impl<'a> Builder<'_, 'a> {
     }
 }
 
-/// `ShaderOffsets::to_parsed` by binary search (a file of thousands of functions has as many pieces).
-fn to_parsed(offsets: &db::ShaderOffsets, range: TextRange) -> TextRange {
-    let pieces = &offsets.pieces;
-    let after = pieces.partition_point(|&(synthetic, _, _)| synthetic <= range.start());
-    match after.checked_sub(1).map(|i| pieces[i]) {
-        Some((synthetic, parsed, len)) => {
-            let start = parsed + (range.start() - synthetic);
-            let end = (parsed + len).min(start + range.len());
-            TextRange::new(start, end.max(start))
-        }
-        None => range,
-    }
-}
-
 /// The macro names a conditional or `#undef` directive line tests, with their ranges in the line.
 fn conditional_names(line: &str) -> Vec<(&str, TextRange)> {
     let mut words = identifiers(line);
@@ -359,18 +345,6 @@ fn identifiers(line: &str) -> impl Iterator<Item = (&str, TextRange)> {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn offsets_map_like_the_database() {
-        let at = |n: u32| TextSize::from(n);
-        let offsets = db::ShaderOffsets {
-            pieces: vec![(at(0), at(10), at(5)), (at(5), at(40), at(20)), (at(25), at(90), at(3))],
-        };
-        for (start, len) in [(0, 2), (4, 3), (5, 0), (7, 30), (24, 1), (25, 3), (27, 9)] {
-            let range = TextRange::at(at(start), at(len));
-            assert_eq!(to_parsed(&offsets, range), offsets.to_parsed(range), "{range:?}");
-        }
-    }
 
     #[test]
     fn conditional_directives_name_their_macros() {
