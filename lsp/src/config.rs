@@ -131,7 +131,8 @@ mod tests {
     fn sources_merge_in_order_and_relative_paths_join_the_root() {
         let mut config = Config { root: Some(PathBuf::from("/ws")), ..Config::default() };
         config.initialization = settings_from_json(&serde_json::json!({"includePaths": ["inc", "/abs"]}));
-        config.workspace = settings_from_json(&serde_json::json!({"includePaths": ["/abs", "more"], "defines": ["A=2"]}));
+        config.workspace =
+            settings_from_json(&serde_json::json!({"includePaths": ["/abs", "more"], "defines": ["A=2"]}));
         let table: toml::Table = "include_paths = [\"from_toml\"]\ndefines = { B = \"3\" }".parse().unwrap();
         config.file = settings_from_json(&serde_json::to_value(&table).unwrap());
         let expected: Vec<PathBuf> =

@@ -14,9 +14,7 @@ use serde_json::Value;
 
 use crate::context::FileCtx;
 use crate::convert::PositionEncoding;
-use crate::{
-    code_lens, completion, folding, hover, inlay_hints, navigation, semantic_tokens, symbols,
-};
+use crate::{code_lens, completion, folding, hover, inlay_hints, navigation, semantic_tokens, symbols};
 
 /// The last full token set sent per document, for `semanticTokens/full/delta`: (result id, tokens).
 pub type TokenCache = Arc<Mutex<FxHashMap<String, (String, Vec<SemanticToken>)>>>;
@@ -61,7 +59,13 @@ pub fn is_read_only(method: &str) -> bool {
 }
 
 /// Answers a read-only request about `file` (already looked up). Never panics.
-pub fn answer(db: &RootDatabase, file: db::SourceFile, uri: lsp_types::Uri, shared: &Shared, request: Request) -> Response {
+pub fn answer(
+    db: &RootDatabase,
+    file: db::SourceFile,
+    uri: lsp_types::Uri,
+    shared: &Shared,
+    request: Request,
+) -> Response {
     let id = request.id.clone();
     let result = catch_unwind(AssertUnwindSafe(|| {
         let ctx = FileCtx::new(db, file, uri, shared.encoding);

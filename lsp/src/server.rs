@@ -11,9 +11,7 @@ use db::{RootDatabase, SourceFile};
 use lsp_server::{Connection, ErrorCode, Message, Notification, Request, RequestId, Response};
 use lsp_types::notification::{self as notif, Notification as _};
 use lsp_types::request::{self as req, Request as _};
-use lsp_types::{
-    ClientCapabilities, InitializeParams, PublishDiagnosticsParams, Uri,
-};
+use lsp_types::{ClientCapabilities, InitializeParams, PublishDiagnosticsParams, Uri};
 use rustc_hash::{FxHashMap, FxHashSet};
 use serde_json::{Value, json};
 
@@ -124,7 +122,8 @@ impl Server {
             self.request_configuration();
         }
         loop {
-            let timeout = self.next_deadline().map_or(Duration::from_secs(3600), |d| d.saturating_duration_since(Instant::now()));
+            let timeout =
+                self.next_deadline().map_or(Duration::from_secs(3600), |d| d.saturating_duration_since(Instant::now()));
             let tasks = self.tasks.1.clone();
             select! {
                 recv(receiver) -> message => {
@@ -293,7 +292,8 @@ impl Server {
                     self.documents.remove(&key);
                     self.diagnostics_due.remove(&key);
                     self.shared.tokens.lock().unwrap_or_else(|e| e.into_inner()).remove(&key);
-                    let params = PublishDiagnosticsParams { uri: p.text_document.uri, diagnostics: vec![], version: None };
+                    let params =
+                        PublishDiagnosticsParams { uri: p.text_document.uri, diagnostics: vec![], version: None };
                     self.notify(notif::PublishDiagnostics::METHOD, params);
                 }
             }
@@ -376,7 +376,8 @@ impl Server {
     /// Hands the documents whose delay has passed to workers.
     fn publish_due_diagnostics(&mut self) {
         let now = Instant::now();
-        let due: Vec<String> = self.diagnostics_due.iter().filter(|(_, t)| **t <= now).map(|(k, _)| k.clone()).collect();
+        let due: Vec<String> =
+            self.diagnostics_due.iter().filter(|(_, t)| **t <= now).map(|(k, _)| k.clone()).collect();
         for key in due {
             self.diagnostics_due.remove(&key);
             let Some(doc) = self.documents.get(&key) else { continue };
@@ -410,7 +411,8 @@ impl Server {
             Ok(t) => t,
             Err(e) => return Response::new_err(id, ErrorCode::InvalidParams as i32, e),
         };
-        let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| commands::apply_toggle(&mut self.db, &toggle)));
+        let result =
+            std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| commands::apply_toggle(&mut self.db, &toggle)));
         let report = match result {
             Ok(Ok(report)) => report,
             Ok(Err(e)) => return Response::new_err(id, ErrorCode::InvalidParams as i32, e),

@@ -151,9 +151,8 @@ impl Names<'_, '_> {
             IDENT => self.ident(token),
             ILLUMINANCE_KW | ILLUMINATE_KW | SOLAR_KW => {
                 // A light loop runs once per light: its keyword is dynamic when anything in the loop is.
-                let stmt = token.parent().filter(|p| {
-                    matches!(p.kind(), ILLUMINANCE_STMT | ILLUMINATE_STMT | SOLAR_STMT)
-                });
+                let stmt =
+                    token.parent().filter(|p| matches!(p.kind(), ILLUMINANCE_STMT | ILLUMINATE_STMT | SOLAR_STMT));
                 let dynamic = stmt.is_some_and(|s| self.regions.any_dynamic_within(s.text_range()));
                 Some((Kind::Keyword, if dynamic { DYNAMIC } else { 0 }))
             }
