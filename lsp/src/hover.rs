@@ -63,7 +63,7 @@ fn light_loop_hover(ctx: &FileCtx<'_>, offset: syntax::TextSize) -> Option<(Text
     code_block(&mut out, &format!("{keyword}(…) {{ … }}"));
     let status = if dynamic > 0 {
         format!(
-            "**Dynamic** light loop: its body runs once per light, and {dynamic} of its {inside} expressions depend              on the lights or an editable parameter, so a light edit re-runs them."
+            "**Dynamic** light loop: its body runs once per light, and {dynamic} of its {inside} expressions depend on the lights or an editable parameter, so a light edit re-runs them."
         )
     } else {
         format!(

@@ -162,15 +162,16 @@ pub fn run(options: LspBenchOptions) -> i32 {
     // The toggle: executeCommand, then the tokens the refresh asks for.
     let surface_text = std::fs::read_to_string(&options.surface).unwrap_or_default();
     let surface_uri = uri(&options.surface);
-    let shader_name = surface_text
-        .split(|c: char| !c.is_alphanumeric() && c != '_')
-        .skip_while(|w| *w != "surface")
-        .nth(1)
-        .map(str::to_string)
-        .unwrap_or_default();
     let mut client = Client::start(&options.include_paths);
     client.open(&surface_uri, &surface_text);
     let before = client.tokens(&surface_uri);
+    // The command as the editor gets it: from the code lens on the parameter.
+    let lenses = client.request("textDocument/codeLens", json!({ "textDocument": { "uri": surface_uri } }));
+    let lens = lenses.as_array().into_iter().flatten().find(|l| l["command"]["arguments"][2] == options.parameter.as_str());
+    let Some(shader_name) = lens.and_then(|l| l["command"]["arguments"][1].as_str()).map(str::to_string) else {
+        eprintln!("error: no code lens on parameter `{}` in {}", options.parameter, options.surface.display());
+        return 2;
+    };
     let mut toggles = Vec::new();
     let mut editable_tokens = Value::Null;
     for i in 0..options.iterations {
