@@ -127,6 +127,37 @@ fn plastic_tokens_and_hovers_match_their_snapshots() {
 }
 
 #[test]
+fn parquet_floor_hovers_and_dynamic_lines_match_their_snapshots() {
+    let options = json!({ "includePaths": [corpus("include").display().to_string(), corpus("production/include").display().to_string()] });
+    let (mut client, init) = Client::start(&root(), options, capabilities(false));
+    let legend = Legend::of(&init);
+    let path = corpus("production/parquet_floor.sl");
+    let text = std::fs::read_to_string(&path).unwrap();
+    let uri = uri(&path);
+    client.open(&uri, &text);
+    let diagnostics = client.diagnostics(&uri, 1);
+    assert!(errors(&diagnostics).is_empty(), "{diagnostics:#?}");
+    // The lines with dynamic tokens, each with its dynamic tokens: a compact picture of the region.
+    let tokens = tokens(&mut client, &legend, &uri, &text);
+    let mut lines = String::new();
+    let mut last = u32::MAX;
+    for t in tokens.iter().filter(|t| t.modifiers.iter().any(|m| m == "dynamic")) {
+        if t.line != last {
+            lines += &format!("\n{:>3}:", t.line + 1);
+            last = t.line;
+        }
+        lines += &format!(" {}", t.text);
+    }
+    insta::assert_snapshot!("parquet_floor_dynamic_lines", lines.trim_start());
+    let mut hovers = String::new();
+    for needle in ["illuminance(P, Nf", "lightsource(\"__nonspecular\"", "calculatenormal(Pb)", "Cvarn += ", "varnishcolor * Cvarn"] {
+        hovers += &format!("## hover on `{needle}`\n{}\n\n", hover(&mut client, &uri, &text, needle));
+    }
+    insta::assert_snapshot!("parquet_floor_hovers", hovers);
+    client.shutdown();
+}
+
+#[test]
 fn dynamic_covers_the_illumination_calls_and_a_minority_of_tokens() {
     let (mut client, init) = Client::start(&root(), include_options(), capabilities(false));
     let legend = Legend::of(&init);
