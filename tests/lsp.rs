@@ -261,6 +261,28 @@ fn include_paths_come_from_initialization_options_workspace_configuration_and_re
 }
 
 #[test]
+fn a_header_changed_on_disk_is_read_again_when_the_client_reports_it() {
+    let dir = std::env::temp_dir().join(format!("relit-lsp-watch-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let header = dir.join("h.h");
+    std::fs::write(&header, "#define VALUE 1\n").unwrap();
+    let (mut client, _) = Client::start(&dir, json!({}), capabilities(false));
+    let uri = uri(&dir.join("s.sl"));
+    client.open(&uri, "#include \"h.h\"\nsurface s() { Ci = VALUE; }\n");
+    assert!(errors(&client.diagnostics(&uri, 1)).is_empty());
+    std::fs::write(&header, "#define OTHER 1\n").unwrap();
+    let changes = json!({ "changes": [{ "uri": client::uri(&header), "type": 2 }] });
+    client.notify("workspace/didChangeWatchedFiles", changes);
+    let diagnostics = client.diagnostics(&uri, 1);
+    assert!(
+        errors(&diagnostics).iter().any(|d| d["message"].as_str().unwrap_or("").contains("VALUE")),
+        "{diagnostics:#?}"
+    );
+    client.shutdown();
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
 fn cancelled_requests_are_answered_and_the_server_keeps_serving() {
     let (mut client, _) = Client::start(&root(), include_options(), capabilities(false));
     let path = corpus("library/studio_a/uberlight_big.sl");

@@ -313,6 +313,11 @@ impl Server {
                 self.config.load_file();
                 self.apply_config();
             }
+            notif::DidChangeWatchedFiles::METHOD => {
+                if let Ok(p) = serde_json::from_value::<lsp_types::DidChangeWatchedFilesParams>(notification.params) {
+                    self.reload_from_disk(&p.changes);
+                }
+            }
             _ => {}
         }
         false
@@ -357,6 +362,28 @@ impl Server {
         db::load_missing_headers(&mut self.db, &roots, |path| {
             if open.contains(path) { None } else { std::fs::read(path).ok() }
         });
+    }
+
+    /// Files changed on disk (headers, `relit.toml`): a header the database holds and the editor does not have open
+    /// is read again (a deleted one becomes empty, so its includers report what they miss); then diagnostics.
+    fn reload_from_disk(&mut self, changes: &[lsp_types::FileEvent]) {
+        let open: FxHashSet<PathBuf> = self.documents.values().map(|d| d.file.path(&self.db).clone()).collect();
+        for change in changes {
+            let path = path_from_uri(&change.uri);
+            if path.file_name().is_some_and(|n| n == "relit.toml") {
+                self.config.load_file();
+                if let Some(error) = self.config.file_error.clone() {
+                    self.show_message(lsp_types::MessageType::WARNING, &error);
+                }
+                continue;
+            }
+            if open.contains(&path) || self.db.file_by_path(&path).is_none() {
+                continue;
+            }
+            let bytes = std::fs::read(&path).unwrap_or_default();
+            self.db.set_file(&path, &bytes);
+        }
+        self.apply_config();
     }
 
     fn apply_config(&mut self) {

@@ -52,7 +52,11 @@ async function activate(context) {
     ],
     initializationOptions: initializationOptions(),
     // Sends `workspace/didChangeConfiguration` with `{ relit: … }` when a `relit.*` setting changes.
-    synchronize: { configurationSection: 'relit' },
+    synchronize: {
+      configurationSection: 'relit',
+      // Headers and relit.toml edited outside the editor reach the server (workspace/didChangeWatchedFiles).
+      fileEvents: vscode.workspace.createFileSystemWatcher('**/{*.h,*.sl,relit.toml}'),
+    },
     outputChannelName: 'relit',
   };
   client = new LanguageClient('relit', 'relit', serverOptions, clientOptions);
