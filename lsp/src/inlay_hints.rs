@@ -170,13 +170,8 @@ mod tests {
     /// The hints of the corpus' `plastic.sl`, one line each: position, label, tooltip.
     #[test]
     fn corpus_plastic_hints() {
-        let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
-        let path = root.join("corpus/shaders/standard/plastic.sl");
-        let mut db = db::RootDatabase::default();
-        db.set_include_paths(vec![root.join("corpus/shaders/include")]);
-        let file = db.set_file(&path, &std::fs::read(&path).expect("the corpus"));
-        db::load_missing_headers(&mut db, &[file], |p| std::fs::read(p).ok());
-        let ctx = FileCtx::new(&db, file, uri_from_path(&path), PositionEncoding::Utf16);
+        let (db, file) = crate::test_support::load_corpus("shaders/standard/plastic.sl", &["shaders/include"]);
+        let ctx = FileCtx::new(&db, file, uri_from_path(file.path(&db)), PositionEncoding::Utf16);
         let whole = Range { start: Position::new(0, 0), end: Position::new(u32::MAX, 0) };
         let mut out = String::new();
         for hint in inlay_hints(&ctx, whole) {

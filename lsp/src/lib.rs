@@ -23,5 +23,7 @@ mod navigation;
 mod semantic_tokens;
 mod server;
 mod symbols;
+#[cfg(test)]
+mod test_support;
 
 pub use server::{run, run_stdio};

@@ -246,14 +246,7 @@ fn corpus_files(dir: &Path, out: &mut Vec<PathBuf>) {
     }
 }
 
-fn load(path: &Path, include_paths: &[PathBuf]) -> (RootDatabase, db::SourceFile) {
-    let bytes = std::fs::read(path).expect("a corpus file");
-    let mut db = RootDatabase::default();
-    db.set_include_paths(include_paths.to_vec());
-    let file = db.set_file(path, &bytes);
-    db::load_missing_headers(&mut db, &[file], |p| std::fs::read(p).ok());
-    (db, file)
-}
+use crate::test_support::load;
 
 #[test]
 fn clean_corpus_shaders_have_no_errors() {

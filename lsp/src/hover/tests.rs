@@ -175,13 +175,8 @@ fn random_edits_never_panic() {
 /// Hovers over the corpus' `plastic.sl` (which takes `RELIT_NF()` and `RELIT_V()` from relit.h).
 #[test]
 fn corpus_plastic_hovers() {
-    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
-    let path = root.join("corpus/shaders/standard/plastic.sl");
-    let mut db = db::RootDatabase::default();
-    db.set_include_paths(vec![root.join("corpus/shaders/include")]);
-    let file = db.set_file(&path, &std::fs::read(&path).expect("the corpus"));
-    db::load_missing_headers(&mut db, &[file], |p| std::fs::read(p).ok());
-    let ctx = FileCtx::new(&db, file, uri_from_path(&path), PositionEncoding::Utf16);
+    let (db, file) = crate::test_support::load_corpus("shaders/standard/plastic.sl", &["shaders/include"]);
+    let ctx = FileCtx::new(&db, file, uri_from_path(file.path(&db)), PositionEncoding::Utf16);
     let text = ctx.text();
     let mut out = String::new();
     // (what to hover, which occurrence)

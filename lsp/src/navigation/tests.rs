@@ -197,7 +197,7 @@ fn nothing_on_garbage_and_past_the_end() {
 }
 
 mod corpus {
-    use std::path::{Path, PathBuf};
+    use std::path::Path;
 
     use db::RootDatabase;
     use lsp_types::Position;
@@ -206,19 +206,7 @@ mod corpus {
     use crate::context::FileCtx;
     use crate::convert::{PositionEncoding, uri_from_path};
 
-    fn corpus(path: &str) -> PathBuf {
-        Path::new(env!("CARGO_MANIFEST_DIR")).join("../corpus").join(path)
-    }
-
-    /// A corpus file with its include folders and the headers it needs loaded, as the server loads them.
-    fn load(path: &str, includes: &[&str]) -> (RootDatabase, db::SourceFile) {
-        let mut db = RootDatabase::default();
-        db.set_include_paths(includes.iter().map(|i| db::normalize(&corpus(i))).collect());
-        let path = db::normalize(&corpus(path));
-        let file = db.set_file(&path, &std::fs::read(&path).expect("a corpus file"));
-        db::load_missing_headers(&mut db, &[file], |p| std::fs::read(p).ok());
-        (db, file)
-    }
+    use crate::test_support::{corpus, load_corpus as load};
 
     /// Every feature at random positions of corpus files cut and spliced at random: answers, never a panic.
     #[test]
