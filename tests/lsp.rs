@@ -19,7 +19,8 @@ fn corpus(path: &str) -> PathBuf {
 }
 
 fn include_options() -> Value {
-    json!({ "includePaths": [corpus("include").display().to_string()] })
+    let folders = [corpus("include"), corpus("production/include")];
+    json!({ "includePaths": folders.iter().map(|f| f.display().to_string()).collect::<Vec<_>>() })
 }
 
 /// The token type and modifier names of the server's legend.
@@ -35,11 +36,6 @@ impl Legend {
             legend[key].as_array().into_iter().flatten().filter_map(|v| v.as_str().map(str::to_string)).collect()
         };
         Legend { types: names("tokenTypes"), modifiers: names("tokenModifiers") }
-    }
-
-    fn bit(&self, modifier: &str) -> u32 {
-        let i = self.modifiers.iter().position(|m| m == modifier).unwrap_or_else(|| panic!("no `{modifier}` modifier"));
-        1 << i
     }
 }
 
@@ -92,6 +88,17 @@ fn errors(diagnostics: &[Value]) -> Vec<&Value> {
     diagnostics.iter().filter(|d| d["severity"] == 1).collect()
 }
 
+/// Opens a corpus shader and waits for its first diagnostics, which must hold no error; returns its URI and text.
+fn open_clean(client: &mut Client, shader: &str) -> (String, String) {
+    let path = corpus(shader);
+    let text = std::fs::read_to_string(&path).unwrap();
+    let uri = uri(&path);
+    client.open(&uri, &text);
+    let diagnostics = client.diagnostics(&uri, 1);
+    assert!(errors(&diagnostics).is_empty(), "{shader}: {diagnostics:#?}");
+    (uri, text)
+}
+
 #[test]
 fn handshake_negotiates_the_encoding_and_advertises_the_dynamic_and_cached_modifiers() {
     let (client, init) = Client::start(&root(), json!({}), capabilities(true));
@@ -110,12 +117,7 @@ fn handshake_negotiates_the_encoding_and_advertises_the_dynamic_and_cached_modif
 fn plastic_tokens_and_hovers_match_their_snapshots() {
     let (mut client, init) = Client::start(&root(), include_options(), capabilities(false));
     let legend = Legend::of(&init);
-    let path = corpus("standard/plastic.sl");
-    let text = std::fs::read_to_string(&path).unwrap();
-    let uri = uri(&path);
-    client.open(&uri, &text);
-    let diagnostics = client.diagnostics(&uri, 1);
-    assert!(errors(&diagnostics).is_empty(), "{diagnostics:#?}");
+    let (uri, text) = open_clean(&mut client, "standard/plastic.sl");
     let tokens = tokens(&mut client, &legend, &uri, &text);
     insta::assert_snapshot!("plastic_tokens", render_tokens(&tokens));
     let mut hovers = String::new();
@@ -128,15 +130,9 @@ fn plastic_tokens_and_hovers_match_their_snapshots() {
 
 #[test]
 fn parquet_floor_hovers_and_dynamic_lines_match_their_snapshots() {
-    let options = json!({ "includePaths": [corpus("include").display().to_string(), corpus("production/include").display().to_string()] });
-    let (mut client, init) = Client::start(&root(), options, capabilities(false));
+    let (mut client, init) = Client::start(&root(), include_options(), capabilities(false));
     let legend = Legend::of(&init);
-    let path = corpus("production/parquet_floor.sl");
-    let text = std::fs::read_to_string(&path).unwrap();
-    let uri = uri(&path);
-    client.open(&uri, &text);
-    let diagnostics = client.diagnostics(&uri, 1);
-    assert!(errors(&diagnostics).is_empty(), "{diagnostics:#?}");
+    let (uri, text) = open_clean(&mut client, "production/parquet_floor.sl");
     // The lines with dynamic tokens, each with its dynamic tokens: a compact picture of the region.
     let tokens = tokens(&mut client, &legend, &uri, &text);
     let mut lines = String::new();
@@ -162,10 +158,7 @@ fn dynamic_covers_the_illumination_calls_and_a_minority_of_tokens() {
     let (mut client, init) = Client::start(&root(), include_options(), capabilities(false));
     let legend = Legend::of(&init);
     for shader in ["standard/plastic.sl", "standard/matte.sl", "production/parquet_floor.sl"] {
-        let path = corpus(shader);
-        let text = std::fs::read_to_string(&path).unwrap();
-        let uri = uri(&path);
-        client.open(&uri, &text);
+        let (uri, text) = open_clean(&mut client, shader);
         let tokens = tokens(&mut client, &legend, &uri, &text);
         let dynamic: Vec<&Token> = tokens.iter().filter(|t| t.modifiers.iter().any(|m| m == "dynamic")).collect();
         let illumination: Vec<&Token> = tokens
@@ -193,10 +186,7 @@ fn dynamic_covers_the_illumination_calls_and_a_minority_of_tokens() {
 fn making_kd_editable_grows_the_dynamic_region_and_refreshes_the_editor() {
     let (mut client, init) = Client::start(&root(), include_options(), capabilities(false));
     let legend = Legend::of(&init);
-    let path = corpus("standard/plastic.sl");
-    let text = std::fs::read_to_string(&path).unwrap();
-    let uri = uri(&path);
-    client.open(&uri, &text);
+    let (uri, text) = open_clean(&mut client, "standard/plastic.sl");
     let count_dynamic =
         |tokens: &[Token]| tokens.iter().filter(|t| t.modifiers.iter().any(|m| m == "dynamic")).count();
     let before = count_dynamic(&tokens(&mut client, &legend, &uri, &text));
@@ -273,11 +263,16 @@ fn a_header_changed_on_disk_is_read_again_when_the_client_reports_it() {
     std::fs::write(&header, "#define OTHER 1\n").unwrap();
     let changes = json!({ "changes": [{ "uri": client::uri(&header), "type": 2 }] });
     client.notify("workspace/didChangeWatchedFiles", changes);
-    let diagnostics = client.diagnostics(&uri, 1);
-    assert!(
-        errors(&diagnostics).iter().any(|d| d["message"].as_str().unwrap_or("").contains("VALUE")),
-        "{diagnostics:#?}"
-    );
+    // Publications already on their way (after the configuration arrived) may come first and be clean.
+    let names_value = |d: &Vec<Value>| errors(d).iter().any(|e| e["message"].as_str().unwrap_or("").contains("VALUE"));
+    let mut diagnostics = client.diagnostics(&uri, 1);
+    for _ in 0..4 {
+        if names_value(&diagnostics) {
+            break;
+        }
+        diagnostics = client.diagnostics(&uri, 1);
+    }
+    assert!(names_value(&diagnostics), "{diagnostics:#?}");
     client.shutdown();
     std::fs::remove_dir_all(&dir).ok();
 }
