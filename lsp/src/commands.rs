@@ -29,11 +29,13 @@ pub fn parse_toggle(command: &str, arguments: &[Value]) -> Result<Toggle, String
             format!("`{TOGGLE_COMMAND}` takes [uri, shader, parameter, editable]; argument {i} ({what}) is missing")
         })
     };
-    let editable = arguments
-        .get(3)
-        .and_then(Value::as_bool)
-        .ok_or_else(|| format!("`{TOGGLE_COMMAND}`: argument 3 (editable) must be true or false"))?;
-    Ok(Toggle { uri: text(0, "uri")?, shader: text(1, "shader")?, parameter: text(2, "parameter")?, editable })
+    let (uri, shader, parameter) = (text(0, "uri")?, text(1, "shader")?, text(2, "parameter")?);
+    let editable = arguments.get(3).and_then(Value::as_bool).ok_or_else(|| {
+        format!(
+            "`{TOGGLE_COMMAND}` takes [uri, shader, parameter, editable]; argument 3 (editable) must be true or false"
+        )
+    })?;
+    Ok(Toggle { uri, shader, parameter, editable })
 }
 
 /// Applies a toggle to the database and returns the shader's profile report.
@@ -83,4 +85,61 @@ pub fn counts_json(c: &analysis::Counts) -> Value {
         "messagePassing": c.message_passing,
         "dso": c.dso,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const TWO_SHADERS: &str =
+        "light spot(float intensity = 1) { illuminate(point \"shader\" (0, 0, 0)) { Cl = intensity; } }
+surface shell(float Kd = 1) { color base = Kd * Cs; Ci = base * diffuse(normalize(N)); }
+";
+
+    #[test]
+    fn a_toggle_re_runs_that_shader_s_analysis_only_and_reports_its_profile() {
+        let mut db = RootDatabase::default();
+        let path = std::path::Path::new("/t/two.sl");
+        let file = db.set_file(path, TWO_SHADERS.as_bytes());
+        let uri = crate::convert::uri_from_path(path).as_str().to_string();
+        let analyse_all = |db: &RootDatabase| {
+            for &loc in db::shaders(db, file) {
+                db::shader_analysis(db, db.analysis_request(loc, true));
+            }
+        };
+        analyse_all(&db);
+        let before = profile_report(&db, file, "shell").expect("a profile");
+        db.start_logging();
+        let toggle = parse_toggle(TOGGLE_COMMAND, &[json!(uri), json!("shell"), json!("Kd"), json!(true)]).unwrap();
+        let report = apply_toggle(&mut db, &toggle).expect("the toggle applies");
+        analyse_all(&db);
+        let log = db.take_log();
+        let analyses: Vec<&String> = log.iter().filter(|q| q.starts_with("shader_analysis(")).collect();
+        // The toggled surface's two analyses (its seeds and the profile's), never the light's; no front-end query.
+        assert!(!analyses.is_empty(), "{log:?}");
+        let shell = db::shaders(&db, file)[1];
+        let shell_request = format!("{:?}", salsa::plumbing::AsId::as_id(&db.analysis_request(shell, true)));
+        assert!(analyses.iter().any(|q| q.contains(&shell_request)), "{log:?}");
+        let light = db::shaders(&db, file)[0];
+        let light_request = format!("{:?}", salsa::plumbing::AsId::as_id(&db.analysis_request(light, true)));
+        assert!(!log.iter().any(|q| q.contains(&light_request)), "{log:?}");
+        assert!(!log.iter().any(|q| q.starts_with("parsed(") || q.starts_with("check_shader(")), "{log:?}");
+        // Kd is now a seed: the dynamic portion grows.
+        let dynamic = |r: &Value| r["dynamic"]["instructions"].as_u64().unwrap();
+        assert!(dynamic(&report) > dynamic(&before), "{before} → {report}");
+        assert_eq!(report["parameter"], "Kd");
+    }
+
+    #[test]
+    fn bad_arguments_say_what_the_command_takes() {
+        let error = parse_toggle(TOGGLE_COMMAND, &[json!("file:///x.sl")]).unwrap_err();
+        assert!(error.contains("[uri, shader, parameter, editable]"), "{error}");
+        assert!(parse_toggle("other", &[]).unwrap_err().contains("unknown command"));
+        let mut db = RootDatabase::default();
+        db.set_file("/t/two.sl", TWO_SHADERS.as_bytes());
+        let toggle =
+            parse_toggle(TOGGLE_COMMAND, &[json!("file:///t/two.sl"), json!("shell"), json!("Ks"), json!(true)]);
+        let error = apply_toggle(&mut db, &toggle.unwrap()).unwrap_err();
+        assert!(error.contains("no parameter `Ks`"), "{error}");
+    }
 }
