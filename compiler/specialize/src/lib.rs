@@ -10,6 +10,7 @@
 //! Invariants: no salsa, no files; a pure function of a `hir::TypedShader` and an `analysis::Analysis` (which must
 //! be context-sensitive, so that every call path has exact statuses).
 
+pub mod additive;
 mod emit;
 pub mod paths;
 pub mod plan;
@@ -18,6 +19,7 @@ pub mod print;
 use hir::{Callee, Expr, ShaderKind, Stmt, TypedShader};
 use smol_str::SmolStr;
 
+pub use additive::{Additivity, light_additivity};
 pub use plan::{Slot, SlotSource};
 
 /// A specialized surface shader.

@@ -1,0 +1,67 @@
+//! The proof behind light caching by contribution (issue 5, item 3): whether a surface's `Ci` and `Oi` are affine
+//! in its per-light terms, so that the re-render engine may keep each light's contribution per pixel and run only
+//! an edited light again. Writing `out(S)` for an output rendered with the set `S` of the scene's lights, the claim
+//! is `out(S) = out(∅) + Σ_{k∈S} (out({k}) − out(∅))` in exact arithmetic.
+//!
+//! The proof is an abstract interpretation of the checked body (user functions analysed at each call with the
+//! values of their arguments) over four values (`value.rs`): **free** of the lights, **per-light** (inside an
+//! `illuminance` body: a function of the light being visited only), **affine** (a sum over the lights of
+//! per-light terms, plus a free value) and **broken** (anything else, with the reason and the place). The rules:
+//!
+//! - `ambient()`, `diffuse()`, `specular()`, `phong()` are affine when the lights run at free `P`, `N`, `E` with
+//!   free arguments; inside a light loop they are a nested loop over the lights, which is refused.
+//! - An `illuminance` loop adds per-light terms to its **accumulators**: variables declared outside the body that
+//!   the body writes only as `acc += e`, `acc -= e`, `acc = acc + e`, `acc = e + acc`, `acc = acc - e`,
+//!   `acc[i] += e` or `acc++`, with `e` and `i` free or per-light and not reading an accumulator, under per-light
+//!   control; after the loop an accumulator is its value before the loop plus an affine sum. Every other variable
+//!   the body writes (through the functions it calls too) holds, at the head of the body, what a previous light
+//!   left, and after the loop what the last light left: both broken. `L`, `Cl`, `Ol` are per-light inside the
+//!   body and broken after it. A `break` or `return` out of the loop, reading an accumulator inside it, a nested
+//!   light loop, `random()` (its sequence counts the lights before) and derivatives of per-light values
+//!   (neighbouring points the light does not reach hold other lights' values) are refused.
+//! - Affine values stay affine through `+`, `-`, negation, products and `.`/`^` with a free side, division by a
+//!   free value, casts, constructors, array elements at free indices, `comp`/`xcomp`/…/`setcomp`, `mix` with a free
+//!   weight (or free ends), `?:` and `if` on free conditions. Any other operation on an affine value is broken,
+//!   and so is anything computed or assigned under a condition that is not free (after a `break`, `continue` or
+//!   `return` under such a condition too).
+//! - A `for` or `while` loop outside light loops may not use light values at all (conservative); inside an
+//!   `illuminance` body it is analysed to a fixed point. `gather` (ray tracing) is refused.
+//! - The lights see the surface's `P`, `N`, `E` and parameters (`surface()`): all must be free wherever the
+//!   lights run.
+//!
+//! The verdict is additive iff the final `Ci` and `Oi` are free or affine on every path.
+
+mod exprs;
+mod machine;
+mod scan;
+mod stmts;
+mod value;
+
+use hir::{ExprId, StmtId, TypedShader};
+
+/// Whether a surface's outputs `Ci` and `Oi` are affine in its per-light terms.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Additivity {
+    /// For every set S of the scene's lights, in exact arithmetic: out(S) = out(∅) + Σ_{k∈S} (out({k}) − out(∅)),
+    /// for out = Ci and Oi.
+    Additive,
+    /// Why not: a sentence for diagnostics naming the construct, and the expression or statement of the body
+    /// that breaks it.
+    NotAdditive { reason: String, expr: Option<ExprId>, stmt: Option<StmtId> },
+}
+
+/// Proves (or refutes, conservatively) that light caching by contribution is exact for `shader`.
+pub fn light_additivity(shader: &TypedShader) -> Additivity {
+    let broken = match machine::Machine::new(&shader.body).outputs() {
+        Ok(outputs) => {
+            outputs.into_iter().find_map(|(name, value)| value.broken().map(|b| (name, b))).map(|(name, b)| {
+                value::Broken { reason: format!("`{name}` is not a sum of per-light terms: {}", b.reason), ..b }
+            })
+        }
+        Err(b) => Some(b),
+    };
+    match broken {
+        None => Additivity::Additive,
+        Some(b) => Additivity::NotAdditive { reason: b.reason, expr: b.expr, stmt: b.stmt },
+    }
+}
