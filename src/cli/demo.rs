@@ -97,7 +97,7 @@ fn demo(options: &DemoOptions) -> Result<String, String> {
             ms: one_ms,
             error: Some(err(&one_frame)),
             note: format!(
-                "{} light evaluations run, {} from the cache",
+                "{} lights run, {} from the cache",
                 one_frame.stats.lights_run, one_frame.stats.lights_cached
             ),
         },
@@ -126,6 +126,20 @@ fn demo(options: &DemoOptions) -> Result<String, String> {
         };
         let error = r.error.map_or("—".to_string(), |e| format!("{e:.1e}"));
         let _ = writeln!(out, "| {} | {time} | {speedup} | {error} | {} |", r.name, r.note);
+    }
+    let (summed, others): (Vec<_>, Vec<_>) =
+        engine.material_additivity().into_iter().partition(|(_, a)| *a == specialize::Additivity::Additive);
+    let names = |v: &[(String, specialize::Additivity)]| v.iter().map(|(n, _)| format!("`{n}`")).collect::<Vec<_>>();
+    let _ = writeln!(
+        out,
+        "\nOne light + cache: {} keep each light's contribution per pixel (proven sums of per-light terms), so an \
+         edit runs the edited light alone",
+        if summed.is_empty() { "no material".to_string() } else { names(&summed).join(", ") }
+    );
+    for (name, why) in &others {
+        if let specialize::Additivity::NotAdditive { reason, .. } = why {
+            let _ = writeln!(out, "  `{name}` keeps the lights' results instead (exact for any shader): {reason}");
+        }
     }
     let _ = writeln!(
         out,

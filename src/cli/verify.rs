@@ -81,13 +81,13 @@ fn print_report(report: &rerender::verify::VerifyReport, backend: VerifyBackend)
     for (i, r) in report.reports.iter().enumerate() {
         let edits: Vec<String> = r.edits.iter().map(short_edit).collect();
         println!(
-            "edit {:>3}: max error {:.3e}, rmse {:.3e}; preview {:.2} ms (all lights {:.2} ms{}), full render {:.1} ms — {}",
+            "edit {:>3}: max error {:.3e}, rmse {:.3e}; preview {:.2} ms (all lights {:.2} ms, cache vs all lights {:.1e}), full render {:.1} ms — {}",
             i + 1,
             r.max_abs_error,
             r.rmse,
             r.frame.as_secs_f64() * 1e3,
             r.frame_all_lights.as_secs_f64() * 1e3,
-            if r.cache_exact { "" } else { ", LIGHT CACHE DIFFERS" },
+            r.cache_error,
             r.reference.as_secs_f64() * 1e3,
             edits.join(" ")
         );

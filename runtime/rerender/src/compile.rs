@@ -127,6 +127,19 @@ impl TextCompiler {
         Ok(Arc::new(program))
     }
 
+    /// Whether the program compiled from `virtual_path` is a proven sum of per-light terms.
+    pub fn additivity(&self, virtual_path: &Path) -> specialize::Additivity {
+        let Some((_, file, index)) = self.compiled.iter().rev().find(|(p, _, _)| p == virtual_path) else {
+            return specialize::Additivity::NotAdditive {
+                reason: "the program was not compiled".to_string(),
+                expr: None,
+                stmt: None,
+            };
+        };
+        let loc = db::shaders(&self.db, *file)[*index];
+        specialize::light_additivity(db::check_shader(&self.db, loc))
+    }
+
     /// Where `at` of the program compiled from `virtual_path` is in its text.
     pub fn locate(&self, virtual_path: &Path, at: interp::ErrorAt) -> Option<Place> {
         let (_, file, index) = self.compiled.iter().rev().find(|(p, _, _)| p == virtual_path)?;

@@ -23,6 +23,7 @@ use smol_str::SmolStr;
 use crate::Error;
 use crate::cache::{BatchLights, FrameLights};
 use crate::compile::TextCompiler;
+use crate::contributions::{BatchContributions, Outputs};
 use crate::edit::{Edit, EditError, handle_text};
 use crate::scene::SceneDesc;
 
@@ -89,6 +90,9 @@ pub(crate) struct MaterialRt {
     pub(crate) virtual_path: PathBuf,
     /// Scene light indices on for the material (lights whose shader is known).
     pub(crate) lights: Vec<usize>,
+    /// Whether the program's outputs are proven sums of per-light terms (then its lights' contributions are
+    /// cached, `contributions.rs`), and why not otherwise.
+    pub(crate) additivity: specialize::Additivity,
 }
 
 pub(crate) struct LightRt {
@@ -124,6 +128,8 @@ pub struct Engine {
     pub(crate) lights: Vec<LightRt>,
     pub(crate) batches: Vec<Batch>,
     caches: Vec<BatchLights>,
+    /// Per batch: the lights' contributions, for materials proven additive.
+    contributions: Vec<BatchContributions>,
     pub(crate) spaces: FrameSpaces,
     options: rib::Options,
     attributes: rib::Attributes,
@@ -131,6 +137,8 @@ pub struct Engine {
     next_version: u64,
     pool: Option<rayon::ThreadPool>,
     light_cache: bool,
+    /// Whether additive materials keep their lights' contributions (with `light_cache`).
+    contribution_cache: bool,
     /// The frame rendered when the engine opened (every light evaluated once, the cache filled).
     warm: Option<Frame>,
     /// For runtime errors in light shaders: their source lines.
@@ -238,6 +246,7 @@ impl Engine {
                     instance: None,
                     virtual_path: PathBuf::new(),
                     lights: light_ids,
+                    additivity: specialize::Additivity::Additive,
                 });
                 instances.push(None);
                 continue;
@@ -249,11 +258,13 @@ impl Engine {
                 Some(s) => bind_known(&program, s, &w2c)?,
                 None => Instance::new(program.clone(), shadeops::matrix::IDENTITY),
             };
+            let additivity = compiler.additivity(&virtual_path);
             materials.push(MaterialRt {
                 program: Some(program),
                 instance: Some(instance.clone()),
                 virtual_path,
                 lights: light_ids,
+                additivity,
             });
             instances.push(Some(instance));
         }
@@ -306,6 +317,7 @@ impl Engine {
             }
         }
         let caches = batches.iter().map(|_| BatchLights::default()).collect();
+        let contributions = batches.iter().map(|_| BatchContributions::default()).collect();
         let rib_scene = rib::Scene { coordinate_systems: scene.coordinate_systems.clone(), ..Default::default() };
         let spaces = FrameSpaces::new(&scene.camera, &rib_scene);
         let maps = SceneMaps::new(scene.texture_path.clone());
@@ -328,6 +340,7 @@ impl Engine {
             lights,
             batches,
             caches,
+            contributions,
             spaces,
             options: rib::Options::default(),
             attributes: rib::Attributes::default(),
@@ -335,6 +348,7 @@ impl Engine {
             next_version,
             pool,
             light_cache: true,
+            contribution_cache: true,
             warm: None,
             library,
             compiler,
@@ -372,10 +386,16 @@ impl Engine {
         }
     }
 
-    /// With `false`, every frame evaluates every light (for timing and for checking the cache); the cache is
-    /// kept as it is.
+    /// With `false`, every frame evaluates every light (for timing and for checking the caches); the caches
+    /// — light results, and the contributions of additive materials — are kept as they are.
     pub fn set_light_cache(&mut self, on: bool) {
         self.light_cache = on;
+    }
+
+    /// With `false` (and the light cache on), additive materials use light-result caching too: bit-identical to
+    /// evaluating every light, at the cost of running every light loop body per frame.
+    pub fn set_contribution_cache(&mut self, on: bool) {
+        self.contribution_cache = on;
     }
 
     /// Forgets the cached results of a light: the next frame runs it again (as after an edit of it).
@@ -396,9 +416,19 @@ impl Engine {
         self.scene.light_index(handle).map(|i| &self.lights[i].shader.program)
     }
 
-    /// Bytes the light cache holds (roughly).
+    /// Bytes the light caches hold (roughly): light results and kept contributions.
     pub fn light_cache_bytes(&self) -> usize {
-        self.caches.iter().map(BatchLights::approx_bytes).sum()
+        self.caches.iter().map(BatchLights::approx_bytes).sum::<usize>()
+            + self.contributions.iter().map(BatchContributions::approx_bytes).sum::<usize>()
+    }
+
+    /// Per material with a re-render program: its name and whether its lights' contributions are cached (with the
+    /// reason when not).
+    pub fn material_additivity(&self) -> Vec<(String, specialize::Additivity)> {
+        self.materials
+            .iter()
+            .filter_map(|m| Some((m.program.as_ref()?.name().to_string(), m.additivity.clone())))
+            .collect()
     }
 
     /// Checks edits against the scene's lights and their shaders.
@@ -477,8 +507,12 @@ impl Engine {
         let clipping = self.scene.camera.clipping().map(|c| c as f32);
         let resolution = [self.width, self.height];
         let use_cache = self.light_cache;
+        let use_contributions = self.contribution_cache;
         let batches = &self.batches;
-        let work = |(batch, cache): (&Batch, &mut BatchLights)| -> Result<Option<BatchOut>, BatchError> {
+        let additive: Vec<bool> =
+            self.materials.iter().map(|m| m.additivity == specialize::Additivity::Additive).collect();
+        let work = |(batch, (cache, kept)): (&Batch, (&mut BatchLights, &mut BatchContributions))|
+         -> Result<Option<BatchOut>, BatchError> {
             if only.is_some_and(|o| !o[batch.material]) {
                 return Ok(None);
             }
@@ -491,6 +525,24 @@ impl Engine {
                 resolution,
                 clipping,
             };
+            if use_cache && use_contributions && additive[batch.material] {
+                // Each light alone, kept per version: an edit runs the edited light only.
+                let n = batch.pixels.len();
+                let shade = |alone: &[Instance]| -> Result<Outputs, interp::RuntimeError> {
+                    let call = ShadeCall {
+                        object_to_current: batch.instance.shader_to_current,
+                        lights: alone,
+                        ..ShadeCall::new(&env, &batch.grid, &batch.seeds)
+                    };
+                    let mut g = batch.globals.clone();
+                    interp::run(&batch.instance, &mut g, &call)?;
+                    Ok(Outputs { ci: lanes3(g.get("Ci"), n), oi: lanes3(g.get("Oi"), n) })
+                };
+                if let Some(combined) = kept.frame(lights, versions, shade).map_err(|error| BatchError { error })? {
+                    let Outputs { ci, oi } = combined.outputs;
+                    return Ok(Some(BatchOut { ci, oi, run: combined.run, cached: combined.cached }));
+                }
+            }
             let frame_lights = FrameLights::new(cache, versions);
             let counted = CountingLights { n: std::cell::Cell::new(0) };
             let light_cache: &dyn interp::LightCache = if use_cache { &frame_lights } else { &counted };
@@ -516,8 +568,18 @@ impl Engine {
             Ok(Some(BatchOut { ci: lanes3(g.get("Ci"), n), oi: lanes3(g.get("Oi"), n), run, cached }))
         };
         let results: Vec<Result<Option<BatchOut>, BatchError>> = match &self.pool {
-            Some(pool) => pool.install(|| batches.par_iter().zip(self.caches.par_iter_mut()).map(work).collect()),
-            None => batches.par_iter().zip(self.caches.par_iter_mut()).map(work).collect(),
+            Some(pool) => pool.install(|| {
+                batches
+                    .par_iter()
+                    .zip(self.caches.par_iter_mut().zip(self.contributions.par_iter_mut()))
+                    .map(work)
+                    .collect()
+            }),
+            None => batches
+                .par_iter()
+                .zip(self.caches.par_iter_mut().zip(self.contributions.par_iter_mut()))
+                .map(work)
+                .collect(),
         };
         for (k, r) in results.into_iter().enumerate() {
             let Some(out) = r.map_err(|e| self.runtime_error(k, e))? else { continue };

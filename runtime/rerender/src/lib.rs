@@ -2,7 +2,9 @@
 //! the deep framebuffer the host renderer wrote with each material's precompute shader, compiles each
 //! material's re-render program (carried as RSL text in the file), rebuilds the lights from the recorded scene,
 //! and renders each edit on the CPU through the RSL interpreter — the same semantics as the reference render —
-//! evaluating only the edited light: the other lights' results come from the light cache (`cache.rs`).
+//! evaluating only the edited light: for materials proven to be sums of per-light terms the other lights'
+//! contributions are kept per pixel (`contributions.rs`); for the others, the other lights' results come from the
+//! light cache (`cache.rs`), exact for any shader.
 //!
 //! - [`Engine`] (`engine.rs`): open, render an edit list to a [`Frame`], batches on rayon.
 //! - [`Edit`] (`edit.rs`): `LIGHT.PARAM=VALUE`, checked against the light shader.
@@ -18,6 +20,7 @@
 
 pub mod cache;
 pub mod compile;
+mod contributions;
 pub mod edit;
 pub mod engine;
 pub mod gpu_backend;

@@ -66,8 +66,9 @@ pub struct EditReport {
     pub frame: Duration,
     /// The same preview evaluating every light.
     pub frame_all_lights: Duration,
-    /// The cached and the all-lights previews are bit-identical.
-    pub cache_exact: bool,
+    /// Max error of the cached preview against evaluating every light (`compare`'s measure): 0 for light-result
+    /// caching, round-off for contribution caching.
+    pub cache_error: f64,
     pub reference: Duration,
     /// Max error between the preview and the unedited image (the edit did change something when > 0).
     pub change: f64,
@@ -351,7 +352,7 @@ pub fn run(options: &VerifyOptions, precompute: Precompute<'_>) -> Result<Verify
         };
         reports.push(EditReport {
             gpu,
-            cache_exact: bits(&preview) == bits(&all),
+            cache_error: compare(&preview, &all.ci, &all.oi).0,
             edits: e,
             max_abs_error,
             rmse,
@@ -390,10 +391,6 @@ pub fn max_abs_diff(a: &Frame, b: &Frame) -> f64 {
         }
     }
     max
-}
-
-fn bits(f: &Frame) -> Vec<u32> {
-    f.ci.iter().chain(f.oi.iter()).flat_map(|v| v.map(f32::to_bits)).collect()
 }
 
 /// A file in the temp folder, removed on drop.

@@ -100,6 +100,8 @@ fn the_unedited_preview_is_the_reference() {
 fn light_caching_is_bit_identical_and_costs_one_light() {
     let (_, include, dfb) = common::precomputed("caching");
     let mut engine = open(&dfb, &include, Some(2));
+    // Light-result caching (what every material falls back to): contributions off.
+    engine.set_contribution_cache(false);
     let batches = engine.warm_frame().unwrap().stats.batches;
     let lights = engine.light_handles().len() as u64;
     let frames = [
@@ -140,6 +142,45 @@ fn light_caching_is_bit_identical_and_costs_one_light() {
     // Nothing edited since the last frame: nothing runs.
     let f = engine.render(&[edit("amb.intensity=0.13"), edit("key.intensity=60")]).unwrap();
     assert_eq!(f.stats.lights_run, 0);
+}
+
+/// Contribution caching: materials proven sums of per-light terms keep each light's contribution, so an edit runs
+/// the edited light alone, once per batch, and the frame matches evaluating every light to round-off.
+#[test]
+fn contribution_caching_runs_the_edited_light_alone_and_matches_every_light() {
+    let (_, include, dfb) = common::precomputed("contributions");
+    let mut engine = open(&dfb, &include, Some(2));
+    let additivity = engine.material_additivity();
+    let summed: Vec<&String> =
+        additivity.iter().filter(|(_, a)| *a == specialize::Additivity::Additive).map(|(n, _)| n).collect();
+    assert!(!summed.is_empty(), "no additive material: {additivity:?}");
+    // `weird` keeps the brightest light: not a sum, so it keeps light results.
+    assert!(additivity.iter().any(|(_, a)| *a != specialize::Additivity::Additive), "{additivity:?}");
+    let frames = [
+        vec![edit("key.intensity=40")],
+        vec![edit("key.intensity=41"), edit("key.lightcolor=[1 0.2 0.2]")],
+        vec![moved(&engine, "spot", [0.5, -0.5, 0.25])],
+        vec![edit("sun.to=[1 -1 1]"), edit("amb.intensity=0.2")],
+        vec![],
+    ];
+    for f in &frames {
+        engine.set_light_cache(false);
+        let all = engine.render(f).unwrap();
+        engine.set_light_cache(true);
+        let cached = engine.render(f).unwrap();
+        let (max, _) = rerender::verify::compare(&cached, &all.ci, &all.oi);
+        assert!(max <= 1e-6, "edits {f:?}: contribution caching differs from every light by {max}");
+    }
+    // Dragging one light: the second frame of the drag runs only that light, and nothing else in additive batches.
+    engine.render(&[edit("key.intensity=50")]).unwrap();
+    let dragged = engine.render(&[edit("key.intensity=51")]).unwrap();
+    let again = engine.render(&[edit("key.intensity=51")]).unwrap();
+    assert_eq!(again.stats.lights_run, 0, "nothing changed: nothing runs");
+    assert!(
+        dragged.stats.lights_run > 0 && dragged.stats.lights_cached > dragged.stats.lights_run,
+        "{:?}",
+        dragged.stats
+    );
 }
 
 /// A cache that keyed only by light would reuse the first loop's results in `weird`'s second loop (another
@@ -211,7 +252,7 @@ fn verify_runs_random_edits_against_full_renders() {
     let report = rerender::verify::run(&options, &common::stand_in_precompute).unwrap_or_else(|e| panic!("{e}"));
     assert_eq!(report.reports.len(), 4);
     assert!(report.max_abs_error() <= 1e-5, "{:?}", report.reports);
-    assert!(report.reports.iter().all(|r| r.cache_exact));
+    assert!(report.reports.iter().all(|r| r.cache_error <= 1e-5), "{:?}", report.reports);
     assert!(report.reports.iter().any(|r| r.edits.iter().any(Edit::is_transform)));
     // The same seed gives the same edits.
     let mut loaded = render::load_scene(&options.scene, &options.include_paths).unwrap();

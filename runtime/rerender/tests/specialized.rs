@@ -54,14 +54,15 @@ fn standard_scenes_rerender_what_the_host_renderer_renders() {
         match rerender::verify::run(&options, &common::specializer_precompute) {
             Ok(r) => {
                 eprintln!(
-                    "{name}: max error {:.3e}, exact cache {}, changes {:?}",
+                    "{name}: max error {:.3e}, cache vs all lights {:.1e}, changes {:?}",
                     r.max_abs_error(),
-                    r.reports.iter().all(|r| r.cache_exact),
+                    r.reports.iter().map(|r| r.cache_error).fold(0.0, f64::max),
                     r.reports.iter().map(|r| r.change).collect::<Vec<_>>()
                 );
                 let changed = r.reports.iter().filter(|r| r.change > 0.0).count();
                 let within = r.max_abs_error() <= 1e-5;
-                if !within || !r.reports.iter().all(|r| r.cache_exact) || (changed < 2 && name != "constant") {
+                let cache_within = r.reports.iter().all(|r| r.cache_error <= 1e-5);
+                if !within || !cache_within || (changed < 2 && name != "constant") {
                     failures.push(format!("{name}: max error {} {:?}", r.max_abs_error(), r.reports));
                 }
             }
