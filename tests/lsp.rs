@@ -146,7 +146,13 @@ fn parquet_floor_hovers_and_dynamic_lines_match_their_snapshots() {
     }
     insta::assert_snapshot!("parquet_floor_dynamic_lines", lines.trim_start());
     let mut hovers = String::new();
-    for needle in ["illuminance(P, Nf", "lightsource(\"__nonspecular\"", "calculatenormal(Pb)", "Cvarn += ", "varnishcolor * Cvarn"] {
+    for needle in [
+        "illuminance(P, Nf",
+        "lightsource(\"__nonspecular\"",
+        "calculatenormal(Pb)",
+        "Cvarn += ",
+        "varnishcolor * Cvarn",
+    ] {
         hovers += &format!("## hover on `{needle}`\n{}\n\n", hover(&mut client, &uri, &text, needle));
     }
     insta::assert_snapshot!("parquet_floor_hovers", hovers);
@@ -169,7 +175,13 @@ fn dynamic_covers_the_illumination_calls_and_a_minority_of_tokens() {
         assert!(!illumination.is_empty(), "{shader}: no illumination call found");
         for t in &illumination {
             if t.text != "ambient" {
-                assert!(t.modifiers.iter().any(|m| m == "dynamic"), "{shader}:{}:{} `{}` is not dynamic", t.line + 1, t.start + 1, t.text);
+                assert!(
+                    t.modifiers.iter().any(|m| m == "dynamic"),
+                    "{shader}:{}:{} `{}` is not dynamic",
+                    t.line + 1,
+                    t.start + 1,
+                    t.text
+                );
             }
         }
         assert!(
@@ -187,8 +199,7 @@ fn making_kd_editable_grows_the_dynamic_region_and_refreshes_the_editor() {
     let (mut client, init) = Client::start(&root(), include_options(), capabilities(false));
     let legend = Legend::of(&init);
     let (uri, text) = open_clean(&mut client, "standard/plastic.sl");
-    let count_dynamic =
-        |tokens: &[Token]| tokens.iter().filter(|t| t.modifiers.iter().any(|m| m == "dynamic")).count();
+    let count_dynamic = |tokens: &[Token]| tokens.iter().filter(|t| t.modifiers.iter().any(|m| m == "dynamic")).count();
     let before = count_dynamic(&tokens(&mut client, &legend, &uri, &text));
     let lenses = client.request("textDocument/codeLens", json!({ "textDocument": { "uri": uri } })).unwrap();
     let kd = lenses
@@ -206,7 +217,11 @@ fn making_kd_editable_grows_the_dynamic_region_and_refreshes_the_editor() {
     assert_eq!(profile["parameter"], "Kd");
     for refresh in ["workspace/semanticTokens/refresh", "workspace/codeLens/refresh", "workspace/inlayHint/refresh"] {
         // The refresh requests were sent before the answer to executeCommand; the client has seen them by now.
-        assert!(client.server_requests.iter().any(|m| m == refresh), "{refresh} not sent: {:?}", client.server_requests);
+        assert!(
+            client.server_requests.iter().any(|m| m == refresh),
+            "{refresh} not sent: {:?}",
+            client.server_requests
+        );
     }
     let after = count_dynamic(&tokens(&mut client, &legend, &uri, &text));
     assert!(after > before, "dynamic tokens {before} → {after}: the region did not grow");
@@ -229,7 +244,8 @@ fn include_paths_come_from_initialization_options_workspace_configuration_and_re
             .unwrap();
     }
     std::fs::write(dir.join("relit.toml"), "include_paths = [\"c\"]\n").unwrap();
-    let shader = "#include \"a.h\"\n#include \"b.h\"\n#include \"c.h\"\nsurface s() { Ci = A_VALUE + B_VALUE + C_VALUE; }\n";
+    let shader =
+        "#include \"a.h\"\n#include \"b.h\"\n#include \"c.h\"\nsurface s() { Ci = A_VALUE + B_VALUE + C_VALUE; }\n";
     let (mut client, _) = Client::start(&dir, json!({ "includePaths": ["a"] }), capabilities(false));
     client.workspace_settings = json!({ "includePaths": [dir.join("b").display().to_string()] });
     // The server asks for the configuration after `initialized`; let it, then tell it the settings changed.
@@ -355,8 +371,27 @@ fn a_thousand_random_edits_get_answers_throughout() {
     let uri = uri(&path);
     client.open(&uri, &text);
     let mut rng = fastrand::Rng::with_seed(2026);
-    let pieces = ["(", ")", "{", "}", ";", "diffuse(", "Nf", " + ", "#define X(a) a*", "\"", "/*", "*/", "\n", "illuminance(P) {", "Kd", "1.5e", "\u{e9}"];
-    let methods = ["textDocument/semanticTokens/full", "textDocument/hover", "textDocument/codeLens", "textDocument/inlayHint"];
+    let pieces = [
+        "(",
+        ")",
+        "{",
+        "}",
+        ";",
+        "diffuse(",
+        "Nf",
+        " + ",
+        "#define X(a) a*",
+        "\"",
+        "/*",
+        "*/",
+        "\n",
+        "illuminance(P) {",
+        "Kd",
+        "1.5e",
+        "\u{e9}",
+    ];
+    let methods =
+        ["textDocument/semanticTokens/full", "textDocument/hover", "textDocument/codeLens", "textDocument/inlayHint"];
     for version in 2..1002 {
         let start = rng.usize(0..=text.len());
         let start = (0..=start).rev().find(|&i| text.is_char_boundary(i)).unwrap();
@@ -388,7 +423,8 @@ fn a_thousand_random_edits_get_answers_throughout() {
     // a fresh document opened with the client's text.
     client.diagnostics(&uri, 1001);
     let full = |client: &mut Client, uri: &str| {
-        client.request("textDocument/semanticTokens/full", json!({ "textDocument": { "uri": uri } })).unwrap()["data"].clone()
+        client.request("textDocument/semanticTokens/full", json!({ "textDocument": { "uri": uri } })).unwrap()["data"]
+            .clone()
     };
     let edited = full(&mut client, &uri);
     let fresh = uri.replace("plastic.sl", "plastic_copy.sl");

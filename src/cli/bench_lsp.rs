@@ -40,7 +40,10 @@ impl Client {
             .map(|p| db::normalize(&std::path::absolute(p).unwrap_or_else(|_| p.clone())).display().to_string())
             .collect();
         let capabilities = json!({ "workspace": { "semanticTokens": { "refreshSupport": true } } });
-        client.request("initialize", json!({ "capabilities": capabilities, "initializationOptions": { "includePaths": paths } }));
+        client.request(
+            "initialize",
+            json!({ "capabilities": capabilities, "initializationOptions": { "includePaths": paths } }),
+        );
         client.notify("initialized", json!({}));
         client
     }
@@ -167,7 +170,8 @@ pub fn run(options: LspBenchOptions) -> i32 {
     let before = client.tokens(&surface_uri);
     // The command as the editor gets it: from the code lens on the parameter.
     let lenses = client.request("textDocument/codeLens", json!({ "textDocument": { "uri": surface_uri } }));
-    let lens = lenses.as_array().into_iter().flatten().find(|l| l["command"]["arguments"][2] == options.parameter.as_str());
+    let lens =
+        lenses.as_array().into_iter().flatten().find(|l| l["command"]["arguments"][2] == options.parameter.as_str());
     let Some(shader_name) = lens.and_then(|l| l["command"]["arguments"][1].as_str()).map(str::to_string) else {
         eprintln!("error: no code lens on parameter `{}` in {}", options.parameter, options.surface.display());
         return 2;

@@ -344,17 +344,17 @@ pub fn run(cli: Cli) -> i32 {
         Command::Bench { which: BenchKind::Render { scene, include, iterations, out } } => {
             bench_render::run(bench_render::RenderBenchOptions { scene, include_paths: include, iterations, out })
         }
-        Command::Bench {
-            which: BenchKind::Lsp { include, iterations, out, shader, surface, parameter, corpus },
-        } => bench_lsp::run(bench_lsp::LspBenchOptions {
-            include_paths: include,
-            iterations,
-            out,
-            shader,
-            surface,
-            parameter,
-            corpus,
-        }),
+        Command::Bench { which: BenchKind::Lsp { include, iterations, out, shader, surface, parameter, corpus } } => {
+            bench_lsp::run(bench_lsp::LspBenchOptions {
+                include_paths: include,
+                iterations,
+                out,
+                shader,
+                surface,
+                parameter,
+                corpus,
+            })
+        }
         Command::Bench { which: BenchKind::Analysis { include, iterations, out, files } } => {
             bench_analysis::run(bench_analysis::AnalysisBenchOptions { include_paths: include, files, iterations, out })
         }
