@@ -44,6 +44,23 @@ impl<'a> FileCtx<'a> {
         self.db.file(id)
     }
 
+    /// The files whose preprocessing and shaders see this one: itself, plus the files that include it when it
+    /// defines no shader (a header opened on its own, analysed through the shaders that include it).
+    pub fn seeing_files(&self) -> Vec<SourceFile> {
+        let mut files = vec![self.file];
+        if !db::shaders(self.db, self.file).is_empty() {
+            return files;
+        }
+        let id = *self.file.id(self.db);
+        for &file in self.db.workspace().files(self.db) {
+            let includes = &db::preprocessed(self.db, file).expansion.includes;
+            if file != self.file && includes.iter().any(|include| include.resolved == Some(id)) {
+                files.push(file);
+            }
+        }
+        files
+    }
+
     /// The shaders the file defines, with their names (in source order of the preprocessed text).
     pub fn shaders(&self) -> Vec<(ShaderLoc<'a>, smol_str::SmolStr)> {
         let tree = db::file_item_tree(self.db, self.file);

@@ -50,7 +50,7 @@ fn light_loop_hover(ctx: &FileCtx<'_>, offset: syntax::TextSize) -> Option<(Text
     let within = stmt.text_range();
     let file_id = *ctx.file.id(ctx.db);
     let (mut inside, mut dynamic) = (0usize, 0usize);
-    for (loc, _) in ctx.shaders() {
+    for loc in ctx.seeing_files().into_iter().flat_map(|f| db::shaders(ctx.db, f).iter().copied()) {
         for e in db::annotated_exprs(ctx.db, ctx.db.analysis_request(loc, true)) {
             if e.range.file == file_id && !e.range.range.is_empty() && within.contains_range(e.range.range) {
                 inside += 1;

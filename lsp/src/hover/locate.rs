@@ -26,12 +26,14 @@ impl ShaderDef<'_> {
     }
 }
 
-/// The shaders of the file with their definitions' ranges, in source order.
+/// The shaders of the file with their definitions' ranges, in source order (for a header opened on its own, the
+/// shaders of the files that include it).
 pub(crate) fn shader_defs<'db>(ctx: &FileCtx<'db>) -> Vec<ShaderDef<'db>> {
     let file_id = *ctx.file.id(ctx.db);
-    db::shaders(ctx.db, ctx.file)
-        .iter()
-        .map(|&loc| {
+    ctx.seeing_files()
+        .into_iter()
+        .flat_map(|file| db::shaders(ctx.db, file).iter().copied())
+        .map(|loc| {
             // The shader's source is a synthetic file of its definition and the file's functions.
             let source = db::shader_source(ctx.db, loc).tree();
             let def = source

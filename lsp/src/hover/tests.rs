@@ -211,3 +211,17 @@ fn a_light_loop_keyword_says_whether_its_body_is_recomputed() {
     let hover = hover_at(empty).expect("a hover on the empty loop");
     assert!(hover.contains("**Static** light loop"), "{hover}");
 }
+
+#[test]
+fn a_header_opened_alone_is_answered_by_a_shader_that_includes_it() {
+    let mut db = db::RootDatabase::default();
+    let header = std::path::Path::new("/t/h.h");
+    let text = "color lit(normal n) { return diffuse(n); }\n";
+    let file = db.set_file(header, text.as_bytes());
+    db.set_file("/t/s.sl", b"#include \"h.h\"\nsurface s(float Kd = 1) { Ci = Kd * lit(normalize(N)); }\n");
+    let ctx = FileCtx::new(&db, file, uri_from_path(header), PositionEncoding::Utf16);
+    let offset = text.find("diffuse").unwrap() + 2;
+    let position = ctx.lines().position(syntax::TextSize::from(offset as u32));
+    let hover = hover(&ctx, position).map(|h| markdown(h.contents)).expect("a hover in the header");
+    assert!(hover.contains("**Dynamic**"), "{hover}");
+}

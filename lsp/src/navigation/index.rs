@@ -56,7 +56,7 @@ impl Index {
     /// shaders, those of the files that include it.
     pub fn build(ctx: &FileCtx<'_>) -> Index {
         let mut builder = Builder { ctx, texts: FxHashMap::default(), seen: FxHashSet::default(), out: Vec::new() };
-        let roots = roots(ctx);
+        let roots = ctx.seeing_files();
         for &root in &roots {
             let expansion = &db::preprocessed(ctx.db, root).expansion;
             builder.add_expansion(expansion);
@@ -79,26 +79,6 @@ impl Index {
     pub fn of<'s>(&'s self, symbol: &'s Symbol) -> impl Iterator<Item = &'s Occurrence> + 's {
         self.occurrences.iter().filter(move |o| &o.symbol == symbol)
     }
-}
-
-/// The files whose preprocessing and shaders see `ctx.file`: itself, plus the files that include it when it
-/// defines no shader (a header opened on its own).
-fn roots<'a>(ctx: &FileCtx<'a>) -> Vec<SourceFile> {
-    let mut roots = vec![ctx.file];
-    if !db::shaders(ctx.db, ctx.file).is_empty() {
-        return roots;
-    }
-    let id = *ctx.file.id(ctx.db);
-    for &file in ctx.db.workspace().files(ctx.db) {
-        if file == ctx.file {
-            continue;
-        }
-        let includes = &db::preprocessed(ctx.db, file).expansion.includes;
-        if includes.iter().any(|include| include.resolved == Some(id)) {
-            roots.push(file);
-        }
-    }
-    roots
 }
 
 struct Builder<'c, 'a> {

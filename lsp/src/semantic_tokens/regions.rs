@@ -39,7 +39,9 @@ impl Regions {
         let file_id = *ctx.file.id(db);
         let mut intervals = Vec::new();
         let mut variables = FxHashMap::default();
-        for &loc in db::shaders(db, ctx.file) {
+        // A header opened on its own is seen through the shaders that include it.
+        let shaders = ctx.seeing_files().into_iter().flat_map(|f| db::shaders(db, f).iter().copied());
+        for loc in shaders {
             let body = &db::check_shader(db, loc).body;
             // Where the source map puts an expression it has no range for: not an expression's text.
             let nowhere = ctx.user_range(loc, db::lower_shader(db, loc).source_map.shader);

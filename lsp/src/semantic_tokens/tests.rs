@@ -356,3 +356,14 @@ fn corpus_plastic_snapshot() {
     assert!(named(&tokens, "diffuse")[0].has("dynamic"));
     insta::assert_snapshot!(render(&tokens));
 }
+
+#[test]
+fn a_header_opened_alone_is_colored_through_the_shaders_that_include_it() {
+    let mut db = RootDatabase::default();
+    db.set_file("/t/h.h", b"color lit(normal n) { return diffuse(n); }\nfloat unused() { return 1; }\n");
+    db.set_file("/t/s.sl", b"#include \"h.h\"\nsurface s(float Kd = 1) { Ci = Kd * lit(normalize(N)); }\n");
+    let tokens = with_ctx(&db, "/t/h.h", PositionEncoding::Utf16, |ctx| decode(ctx, &full(ctx)));
+    assert!(named(&tokens, "diffuse")[0].has("dynamic"), "{}", render(&tokens));
+    // Code no includer runs stays plain.
+    assert!(tokens.iter().all(|t| t.line != 1 || !t.has("dynamic")), "{}", render(&tokens));
+}
