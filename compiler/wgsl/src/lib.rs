@@ -2,7 +2,7 @@
 //! that shades one point per invocation with exactly the interpreter's (`runtime/interp`) semantics, plus the
 //! binding layout the executor (`runtime/gpu`) fills. Every module is validated with naga before it is returned.
 //!
-//! What cannot run on a GPU (string processing, `printf`, ray tracing, DSO shadeops, derivatives of varying
+//! What cannot run on a GPU (processing of non-constant strings, ray tracing, DSO shadeops, derivatives of varying
 //! values, texture lookups for now) is an [`Unsupported`] at the source construct with the reason, never a
 //! silently different result. `README.md` beside this file has the RSL→WGSL mapping and the numeric notes.
 //!
@@ -34,6 +34,13 @@ pub struct Options {
     /// lavapipe the production scene agrees with the CPU to 4e-5 only (above the 1e-5 bar) and its modules
     /// take minutes to compile; see the README.
     pub texture_lookups: bool,
+    /// Values of string-array parameters (`shadowmaps[]`), as `string_params`.
+    pub string_array_params: Vec<(ShaderRef, SmolStr, Vec<SmolStr>)>,
+    /// Values of uniform float parameters for this frame. They stay uniforms of the module (an edit binds a new
+    /// value without generating again), except where a branch that holds a construct the GPU cannot run is
+    /// decided by them (`if (debug != 0) printf(…)`-style switches, `if (raytraceshadows != 0) …`): that branch
+    /// is decided here, and `Module::assumed` lists the values it assumed.
+    pub float_params: Vec<(ShaderRef, SmolStr, f32)>,
 }
 
 impl Options {
@@ -54,6 +61,9 @@ pub struct Module {
     /// The texture maps the module reads, by name: map `k`'s header is at word `8 k` of the texture buffer
     /// (`@binding(3)`, see `gpu::pack_maps`). Empty when the module does no lookups (no binding 3 then).
     pub textures: Vec<SmolStr>,
+    /// The float parameter values (shader, parameter, value) some branch was decided by (see
+    /// `Options::float_params`): binding another value to one of them needs a new module.
+    pub assumed: Vec<(ShaderRef, SmolStr, f32)>,
 }
 
 /// Where in a shader an unsupported construct is.

@@ -2,7 +2,6 @@
 //! function, and the `main` entry point that reads one point's inputs, shades it and writes its outputs.
 
 use hir::{BaseType, Detail, ShaderKind, Type, TypedShader, VarKind};
-use smol_str::SmolStr;
 use syntax::Severity;
 
 use crate::emit::{Emitter, ShaderInfo, Shared};
@@ -42,8 +41,20 @@ pub fn generate(surface: &TypedShader, lights: &[&TypedShader], options: &Option
     if !problems.is_empty() {
         return Err(problems);
     }
-    let bindings = |r: ShaderRef| -> Vec<(SmolStr, SmolStr)> {
-        options.string_params.iter().filter(|(s, _, _)| *s == r).map(|(_, n, v)| (n.clone(), v.clone())).collect()
+    let bindings = |r: ShaderRef| crate::consts::Bindings {
+        strings: options
+            .string_params
+            .iter()
+            .filter(|(s, _, _)| *s == r)
+            .map(|(_, n, v)| (n.clone(), v.clone()))
+            .collect(),
+        arrays: options
+            .string_array_params
+            .iter()
+            .filter(|(s, _, _)| *s == r)
+            .map(|(_, n, v)| (n.clone(), v.clone()))
+            .collect(),
+        floats: options.float_params.iter().filter(|(s, _, _)| *s == r).map(|(_, n, v)| (n.clone(), *v)).collect(),
     };
     let mut infos = vec![ShaderInfo::new(surface, ShaderRef::Surface, &bindings(ShaderRef::Surface))];
     for (k, l) in lights.iter().enumerate() {
@@ -88,7 +99,7 @@ pub fn generate(surface: &TypedShader, lights: &[&TypedShader], options: &Option
             reason: format!("internal error: the generated WGSL does not validate:\n{e}"),
         }]);
     }
-    Ok(Module { source, layout: sh.layout, strings: sh.strings, textures: sh.textures })
+    Ok(Module { source, layout: sh.layout, strings: sh.strings, textures: sh.textures, assumed: sh.assumed })
 }
 
 /// The user functions of shader `me` and its run function (`s_run()` or `l{k}_run(ps, ns, e)`).
@@ -103,10 +114,8 @@ fn emit_shader(sh: &mut Shared, infos: &[ShaderInfo<'_>], me: usize) {
             sh.private(&info.var(id), &ty);
         }
     }
+    // User functions are emitted at their first call (`Emitter::user_call`).
     let mut em = Emitter::new(sh, infos, me);
-    for (f, _) in body.functions.iter() {
-        em.function(f);
-    }
     em.buf.clear();
     em.indent = 1;
     let is_light = me != 0;
@@ -181,12 +190,17 @@ fn bind_params(em: &mut Emitter<'_, '_>, info: &ShaderInfo<'_>) {
             None => em.line(&format!("{name} = {};", zero(ty))),
         };
         if ty.base == BaseType::String {
-            match info.consts.get(&p.var) {
-                Some(s) => {
+            match (info.consts.strings.get(&p.var), info.consts.arrays.get(&p.var)) {
+                (Some(s), _) => {
                     let id = em.sh.intern(s);
                     em.line(&format!("{name} = {id}u;"));
                 }
-                None => default(em),
+                (None, Some(items)) if wgsl_type(ty).is_some() => {
+                    let ids: Vec<String> = items.iter().map(|s| format!("{}u", em.sh.intern(s))).collect();
+                    let wty = wgsl_type(ty).expect("checked");
+                    em.line(&format!("{name} = {wty}({});", ids.join(", ")));
+                }
+                _ => default(em),
             }
             continue;
         }

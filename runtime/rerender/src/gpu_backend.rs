@@ -1,7 +1,10 @@
 //! The GPU path of the engine (issue 5, "WGSL via naga … run with wgpu compute over the deep framebuffer"):
 //! per material, its re-render program and the material's lights become one WGSL module
-//! (`wgsl::generate`, string parameters as compile-time constants), compiled once into a [`gpu::Kernel`] per
-//! (material, string bindings), and run over **all of the material's pixels in one dispatch**.
+//! (`wgsl::generate`, string and string-array parameters as compile-time constants), compiled once into a
+//! [`gpu::Kernel`] per (material, string bindings, values of the float switches the module assumed —
+//! `wgsl::Module::assumed`, e.g. a light's `debug` or `raytraceshadows` that decided a branch the GPU cannot
+//! run), and run over **all of the material's pixels in one dispatch**. An edit of any other float parameter
+//! only binds a new uniform value.
 //!
 //! Inputs of a dispatch: the material's cache slots (`__cache_N`, per pixel), the globals the specializer
 //! fills from slots (`rerender.globals`, per pixel), `E` at the camera origin, `Ci` 0 and `Oi` 1 as the CPU path
@@ -62,14 +65,54 @@ impl fmt::Display for Fallback {
     }
 }
 
-/// String bindings of a module: (shader, parameter, value).
-type StringKey = Vec<(ShaderRef, SmolStr, SmolStr)>;
+/// String bindings of a module: (shader, parameter, value), and those of string arrays.
+#[derive(Debug, Clone, PartialEq, Eq, Hash, Default)]
+struct StringKey {
+    strings: Vec<(ShaderRef, SmolStr, SmolStr)>,
+    arrays: Vec<(ShaderRef, SmolStr, Vec<SmolStr>)>,
+}
+
+/// Float parameter values: (shader, parameter, value).
+type FloatValues = Vec<(ShaderRef, SmolStr, f32)>;
+
+/// A generated module (or its refusal) and the float parameter values it was generated for.
+struct Built {
+    assumed: Assumed,
+    result: Result<GpuKernel, Fallback>,
+}
+
+enum Assumed {
+    /// The parameters the module assumed (`wgsl::Module::assumed`: branches they decided) with their bound
+    /// values as bits (`None`: not bound, the module used the default).
+    Some(Vec<(ShaderRef, SmolStr, Option<u32>)>),
+    /// A refusal may depend on any of them (and is cheap to generate again): all of them.
+    All(FloatValues),
+}
+
+fn bound_bits(values: &FloatValues, r: ShaderRef, name: &str) -> Option<u32> {
+    values.iter().find(|(r2, n, _)| *r2 == r && n == name).map(|(_, _, x)| x.to_bits())
+}
+
+impl Built {
+    fn fits(&self, current: &FloatValues) -> bool {
+        match &self.assumed {
+            Assumed::Some(items) => items.iter().all(|(r, n, bits)| bound_bits(current, *r, n) == *bits),
+            Assumed::All(values) => {
+                values.len() == current.len()
+                    && values
+                        .iter()
+                        .zip(current)
+                        .all(|(a, b)| a.0 == b.0 && a.1 == b.1 && a.2.to_bits() == b.2.to_bits())
+            }
+        }
+    }
+}
 
 pub(crate) struct GpuState {
     ctx: Arc<GpuContext>,
     /// Per material with a program and pixels: what its dispatch reads per pixel.
     points: Vec<Option<PointData>>,
-    kernels: FxHashMap<(usize, StringKey), Result<GpuKernel, Fallback>>,
+    kernels: FxHashMap<(usize, StringKey), Vec<Built>>,
     /// The materials the last GPU frame rendered on the CPU.
     fallbacks: Vec<Fallback>,
 }
@@ -123,6 +166,20 @@ fn point_words(v: &Value, n: usize, out: &mut Vec<f32>) {
 fn string_value(v: &Value) -> Option<SmolStr> {
     match v {
         Value::Str(l) => Some(l.at(0).clone()),
+        _ => None,
+    }
+}
+
+fn string_array(v: &Value) -> Option<Vec<SmolStr>> {
+    match v {
+        Value::Array(items) => items.iter().map(string_value).collect(),
+        _ => None,
+    }
+}
+
+fn uniform_float(v: &Value) -> Option<f32> {
+    match v {
+        Value::Float(interp::Lanes::Uniform(x)) => Some(*x),
         _ => None,
     }
 }
@@ -215,11 +272,25 @@ impl Engine {
         for (material, points) in points.iter().enumerate() {
             let Some(points) = points else { continue };
             let key = (material, self.string_key(material));
-            if !kernels.contains_key(&key) {
-                let built = self.build_kernel(ctx, material, &key.1, points);
-                kernels.insert(key.clone(), built);
-            }
-            match kernels.get_mut(&key).expect("just built") {
+            let floats = self.float_values(material);
+            let entries = kernels.entry(key.clone()).or_default();
+            let at = match entries.iter().position(|b| b.fits(&floats)) {
+                Some(at) => at,
+                None => {
+                    let result = self.build_kernel(ctx, material, &key.1, &floats, points);
+                    let assumed = match &result {
+                        Ok((_, assumed)) => Assumed::Some(
+                            assumed.iter().map(|(r, n, _)| (*r, n.clone(), bound_bits(&floats, *r, n))).collect(),
+                        ),
+                        Err(_) => Assumed::All(floats.clone()),
+                    };
+                    // A refusal is kept for its exact values only: drop the one of earlier values.
+                    entries.retain(|b| b.result.is_ok());
+                    entries.push(Built { assumed, result: result.map(|(k, _)| k) });
+                    entries.len() - 1
+                }
+            };
+            match &mut entries[at].result {
                 Err(fallback) => {
                     on_cpu[material] = true;
                     fallbacks.push(fallback.clone());
@@ -238,23 +309,35 @@ impl Engine {
         Ok(frame)
     }
 
-    /// The string parameters of the material's surface and of its lights as bound this frame.
-    fn string_key(&self, material: usize) -> StringKey {
+    /// The parameters of the material's surface and of its lights as bound this frame: (shader, name, value).
+    fn bound_params(&self, material: usize) -> impl Iterator<Item = (ShaderRef, &SmolStr, &Value)> {
         let m = &self.materials[material];
-        let mut key = Vec::new();
-        for (name, v) in m.instance.iter().flat_map(|i| i.params.iter()) {
+        let surface = m.instance.iter().flat_map(|i| i.params.iter()).map(|(n, v)| (ShaderRef::Surface, n, v));
+        let lights = m.lights.iter().enumerate().flat_map(move |(k, &l)| {
+            self.lights[l].instance.params.iter().map(move |(n, v)| (ShaderRef::Light(k), n, v))
+        });
+        surface.chain(lights)
+    }
+
+    /// The string (and string-array) parameters of the material's surface and of its lights as bound this frame.
+    fn string_key(&self, material: usize) -> StringKey {
+        let mut key = StringKey::default();
+        for (r, name, v) in self.bound_params(material) {
             if let Some(s) = string_value(v) {
-                key.push((ShaderRef::Surface, name.clone(), s));
-            }
-        }
-        for (k, &l) in m.lights.iter().enumerate() {
-            for (name, v) in &self.lights[l].instance.params {
-                if let Some(s) = string_value(v) {
-                    key.push((ShaderRef::Light(k), name.clone(), s));
-                }
+                key.strings.push((r, name.clone(), s));
+            } else if let Some(items) = string_array(v) {
+                key.arrays.push((r, name.clone(), items));
             }
         }
         key
+    }
+
+    /// The uniform float parameters as bound this frame (a module may assume some: `wgsl::Module::assumed`).
+    fn float_values(&self, material: usize) -> FloatValues {
+        self.bound_params(material)
+            .filter(|(_, name, _)| !name.starts_with("__cache_"))
+            .filter_map(|(r, name, v)| uniform_float(v).map(|x| (r, name.clone(), x)))
+            .collect()
     }
 
     fn build_kernel(
@@ -262,8 +345,9 @@ impl Engine {
         ctx: &GpuContext,
         material: usize,
         strings: &StringKey,
+        floats: &FloatValues,
         points: &PointData,
-    ) -> Result<GpuKernel, Fallback> {
+    ) -> Result<(GpuKernel, FloatValues), Fallback> {
         let m = &self.materials[material];
         let program = m.program.as_ref().expect("a material with pixels has a program");
         let instance = m.instance.as_ref().expect("and an instance");
@@ -274,9 +358,11 @@ impl Engine {
             texture_lookups: std::env::var_os("RELIT_GPU_TEXTURES").is_some_and(|v| v == "1"),
             ..Options::default()
         };
-        for (r, name, value) in strings {
+        for (r, name, value) in &strings.strings {
             options = options.with_string(*r, name, value);
         }
+        options.string_array_params = strings.arrays.clone();
+        options.float_params = floats.clone();
         let module = wgsl::generate(&program.typed, &lights, &options)
             .map_err(|items| fallback(items.iter().map(|u| self.describe(material, u)).collect()))?;
         let n = points.pixels.len();
@@ -340,7 +426,7 @@ impl Engine {
         let oi = slot("Oi").unwrap_or((usize::MAX, 0));
         let error = module.layout.outputs.iter().find(|s| s.kind == SlotKind::Error).map(|s| s.offset as usize);
         let base_uniforms = inputs.uniforms.clone();
-        Ok(GpuKernel { kernel, inputs, base_uniforms, ci, oi, error })
+        Ok((GpuKernel { kernel, inputs, base_uniforms, ci, oi, error }, module.assumed))
     }
 
     /// Binds this frame's light parameters and spaces, runs the dispatch and writes the material's pixels.

@@ -3,6 +3,7 @@
 //! preview against the host renderer's full render of the edited scene and against the CPU preview, both
 //! ≤ 1e-5 (relative above 1), no NaN/Inf where the reference has none. The production scene reports which
 //! materials the WGSL back end refuses and why (they render on the CPU, and the image must still be right).
+//! Constant strings and `printf` in a light run on the GPU; a string only known at run time is refused.
 //! Without an adapter the tests print why and pass (install lavapipe: mesa-vulkan-drivers, libvulkan1).
 
 mod common;
@@ -142,4 +143,123 @@ fn production_scene_reports_its_fallbacks() {
         assert!(!f.reasons.is_empty());
     }
     assert!(r.gpu_max_abs_error() <= 1e-5 && r.gpu_vs_cpu().0 <= 1e-5, "{:?}", r.reports);
+}
+
+/// A key light with the corpus uberlight's constructs: a `printf` (nothing on the GPU; the CPU prints), a
+/// `match` and a `concat` of compile-time strings (`__category`, a string parameter), and a ray-traced shadow
+/// behind a float switch that is off. Runs on the GPU without a fallback and equals the CPU preview.
+const SWITCHED_LIGHT: &str = r#"
+light switchedlight(float intensity = 1; color lightcolor = 1; point from = point "shader" (0, 0, 0);
+                    string mode = "soft"; uniform float raytraceshadows = 0; uniform float debug = 0;
+                    string __category = "shadowkey";)
+{
+    float k = 1;
+    printf("switchedlight: %f at %p\n", intensity, Ps);
+    if (match("^shadow", __category) != 0)
+        k = 0.5;
+    if (concat(mode, "er") == "softer" && match("^s.ft$", mode) != 0)
+        k *= 3;
+    if (debug != 0) {
+        string who = "";
+        attribute("identifier:name", who);
+        printf("%s\n", who);
+    }
+    if (raytraceshadows != 0)
+        k *= 1 - shadow("raytrace", Ps, "samples", 4);
+    illuminate(from) {
+        Cl = k * intensity * lightcolor / (L . L);
+    }
+}
+"#;
+
+/// The same light with a string the generator cannot know (two different stores): its `match` is refused.
+const VARYING_STRING_LIGHT: &str = r#"
+light stringlight(float intensity = 1; color lightcolor = 1; point from = point "shader" (0, 0, 0);)
+{
+    string who = "cold";
+    if (intensity > 1)
+        who = "hot";
+    float k = match("^h", who) != 0 ? 2 : 1;
+    illuminate(from) {
+        Cl = k * intensity * lightcolor / (L . L);
+    }
+}
+"#;
+
+/// A small scene: one plastic sphere lit by `light` (and an ambient light), 24 × 18 pixels.
+fn light_scene(name: &str, light: &str, light_name: &str) -> (std::path::PathBuf, std::path::PathBuf) {
+    let dir = common::temp_dir(&format!("gpu-{name}"));
+    std::fs::write(dir.join(format!("{light_name}.sl")), light).expect("light written");
+    let search: Vec<String> = std::iter::once(dir.clone())
+        .chain(common::standard_shader_path())
+        .map(|p| p.to_string_lossy().into_owned())
+        .collect();
+    let rib = format!(
+        r#"Option "searchpath" "shader" ["{}"]
+Format 24 18 1
+PixelSamples 1 1
+Projection "perspective" "fov" [40]
+Translate 0 0 4
+WorldBegin
+  LightSource "ambientlight" 1 "intensity" [0.05]
+  LightSource "{light_name}" 2 "intensity" [6] "from" [-2 2 -3]
+  Surface "plastic" "roughness" [0.2]
+  Color [0.8 0.5 0.3]
+  Sphere 1 -1 1 360
+WorldEnd
+"#,
+        search.join(":")
+    );
+    let scene = dir.join(format!("{name}.rib"));
+    std::fs::write(&scene, rib).expect("scene written");
+    (scene, dir)
+}
+
+fn verify_scene(
+    scene: &std::path::Path,
+    dir: &std::path::Path,
+    ctx: &Arc<GpuContext>,
+) -> rerender::verify::VerifyReport {
+    let options = rerender::verify::VerifyOptions {
+        scene: scene.to_path_buf(),
+        include_paths: vec![],
+        edits: 2,
+        seed: 5,
+        threads: None,
+        dfb: Some(dir.join("scene.dfb.exr")),
+        gpu: Some(ctx.clone()),
+    };
+    rerender::verify::run(&options, &common::specializer_precompute).unwrap_or_else(|e| panic!("{e}"))
+}
+
+#[test]
+fn printf_and_constant_strings_run_on_the_gpu() {
+    let Some(ctx) = context() else { return };
+    let (scene, dir) = light_scene("switched", SWITCHED_LIGHT, "switchedlight");
+    let r = verify_scene(&scene, &dir, &ctx);
+    let _ = std::fs::remove_dir_all(&dir);
+    for f in &r.gpu_fallbacks {
+        println!("{f}");
+    }
+    assert!(r.gpu_fallbacks.is_empty(), "the light should run on the GPU");
+    let gpu_materials: u64 =
+        r.reports.iter().filter_map(|e| e.gpu.as_ref()).map(|g| g.gpu_materials).max().unwrap_or(0);
+    assert_eq!(gpu_materials, 1);
+    let (vs_cpu, abs) = r.gpu_vs_cpu();
+    println!("switchedlight: GPU vs CPU {vs_cpu:.3e} (abs {abs:.3e}), GPU max error {:.3e}", r.gpu_max_abs_error());
+    assert!(vs_cpu <= 1e-5 && r.gpu_max_abs_error() <= 1e-5, "{:?}", r.reports);
+}
+
+#[test]
+fn a_string_not_known_at_generation_is_refused() {
+    let Some(ctx) = context() else { return };
+    let (scene, dir) = light_scene("stringlight", VARYING_STRING_LIGHT, "stringlight");
+    let r = verify_scene(&scene, &dir, &ctx);
+    let _ = std::fs::remove_dir_all(&dir);
+    assert_eq!(r.gpu_fallbacks.len(), 1, "{:?}", r.gpu_fallbacks);
+    let reasons = r.gpu_fallbacks[0].reasons.join("\n");
+    println!("{reasons}");
+    assert!(reasons.contains("`match` cannot run on the GPU") && reasons.contains("not known"), "{reasons}");
+    // Rendered on the CPU instead: still the right image.
+    assert!(r.gpu_vs_cpu().0 <= 1e-5);
 }

@@ -1,12 +1,14 @@
 //! The built-in library in WGSL: each call becomes a prelude call (`rsl_*`, ports of `runtime/shadeops`) with
 //! the interpreter's argument conventions (`runtime/interp/src/builtins`), or a refusal with its reason.
-//! Names that select behavior (spaces, color spaces, spline bases, options) must be compile-time constants.
+//! Names that select behavior (spaces, color spaces, spline bases, options) must be compile-time constants;
+//! `match`, `concat` and `format` of constants are folded (`consts.rs`), `printf` generates nothing.
 
 use hir::{BaseType, ExprId, Type};
 
 use super::Emitter;
 use super::expr::color_space;
 use crate::At;
+use crate::consts::Fold;
 use crate::types::{float_lit, is_triple, zero};
 
 /// Built-ins refused by name, with the reason.
@@ -17,8 +19,10 @@ fn refusal(name: &str) -> Option<&'static str> {
         }
         "caustic" | "photonmap" | "texture3d" | "bake3d" => "it reads or writes photon maps or point clouds",
         "getshader" | "getshaders" | "getlights" | "resize" | "push" => "it is RSL 2.0, which is out of scope",
-        "printf" => "it prints text, which a GPU kernel cannot do",
-        "format" | "match" => "it processes strings, which exist on the GPU only as compile-time constants",
+        "format" | "match" => {
+            "it processes strings that are not known when the shader is compiled (strings exist on the GPU only \
+             as compile-time constants)"
+        }
         "concat" => "it concatenates strings that are not known when the shader is compiled",
         "environment" | "shadow" | "textureinfo" | "bump" => {
             "only `texture()` lookups are in the GPU path yet (environment, shadow and bump maps are not)"
@@ -34,10 +38,18 @@ fn refusal(name: &str) -> Option<&'static str> {
 
 impl Emitter<'_, '_> {
     pub fn builtin(&mut self, e: ExprId, name: &'static str, overload: usize, args: &[ExprId]) -> String {
-        if name == "concat"
+        if matches!(name, "concat" | "format")
             && let Some(s) = self.const_str(e)
         {
             return format!("{}u", self.sh.intern(&s));
+        }
+        if name == "match"
+            && let Some(x) = Fold::new(self.typed(), &self.info().consts).float(e)
+        {
+            return float_lit(x);
+        }
+        if name == "printf" {
+            return self.printf(args);
         }
         if let Some(why) = refusal(name) {
             self.unsupported(At::Expr(e), format!("`{name}` cannot run on the GPU: {why}"));
@@ -149,6 +161,18 @@ impl Emitter<'_, '_> {
                 zero(self.ty(e))
             }
         }
+    }
+
+    /// `printf` does not change the image: nothing is generated but the arguments' effects (`i++`, calls of
+    /// user functions), in order. The CPU path prints.
+    fn printf(&mut self, args: &[ExprId]) -> String {
+        let body = &self.typed().body;
+        for &a in args {
+            if !crate::consts::pure(body, a) {
+                let _ = self.expr(a);
+            }
+        }
+        zero(Type::VOID)
     }
 
     fn noise(&mut self, name: &str, v: &[String], tys: &[Type], float_ret: bool) -> String {

@@ -1,6 +1,7 @@
 //! Calls. A user function call binds its formals (the private variables of the callee's formals) to the
 //! argument values, all evaluated first, calls the WGSL function, and copies `output` formals back to the
-//! argument places, as the interpreter does. Built-ins go to `builtins.rs` or, for the ones that read lights
+//! argument places, as the interpreter does. A function is generated at its first call: one that only dead
+//! code calls is not generated (nor refused). Built-ins go to `builtins.rs` or, for the ones that read lights
 //! and other shaders, to `lights.rs`.
 
 use hir::{Callee, ExprId, FunctionId, Type};
@@ -66,6 +67,7 @@ impl Emitter<'_, '_> {
             }
             self.line(&format!("{formal} = {v};"));
         }
+        self.ensure_function(f);
         let name = self.info().function_name(f);
         let result = if function.ret == Type::VOID || wgsl_type(function.ret).is_none() {
             self.line(&format!("{name}();"));
@@ -85,8 +87,19 @@ impl Emitter<'_, '_> {
         result
     }
 
+    /// Emits the WGSL function of a user function at its first call (the emitter's state is kept).
+    fn ensure_function(&mut self, f: FunctionId) {
+        if self.sh.emitted_fns.contains(&(self.me, f)) {
+            return;
+        }
+        self.sh.emitted_fns.push((self.me, f));
+        let (buf, indent, function) = (std::mem::take(&mut self.buf), self.indent, self.function);
+        self.function(f);
+        (self.buf, self.indent, self.function) = (buf, indent, function);
+    }
+
     /// Emits the WGSL function of a user function.
-    pub fn function(&mut self, f: FunctionId) {
+    fn function(&mut self, f: FunctionId) {
         let typed = self.typed();
         let function = &typed.body.functions[f];
         let name = self.info().function_name(f);

@@ -71,6 +71,7 @@ impl Emitter<'_, '_> {
             }
             &Expr::Ternary { cond, then_expr, else_expr } => {
                 if let Some(c) = self.const_cond(cond) {
+                    self.index_checks(cond);
                     return self.expr(if c { then_expr } else { else_expr });
                 }
                 let c = self.cond(cond);
@@ -213,6 +214,7 @@ impl Emitter<'_, '_> {
     /// A WGSL `bool` for a condition.
     pub fn cond(&mut self, e: ExprId) -> String {
         if let Some(c) = self.const_cond(e) {
+            self.index_checks(e);
             return c.to_string();
         }
         let typed = self.typed();

@@ -299,7 +299,7 @@ fn light_categories(info: &ShaderInfo<'_>) -> Vec<SmolStr> {
         .iter()
         .map(|p| p.var)
         .find(|&v| body.vars[v].name == "__category" && body.vars[v].ty.base == BaseType::String);
-    match var.and_then(|v| info.consts.get(&v)) {
+    match var.and_then(|v| info.consts.strings.get(&v)) {
         Some(c) => c.split(',').map(|s| SmolStr::new(s.trim())).collect(),
         None => Vec::new(),
     }

@@ -24,11 +24,15 @@ use hir::{ArrayLen, Callee, Expr, FunctionId, ShaderKind, Type, TypedShader, Var
 use rustc_hash::FxHashMap;
 use smol_str::SmolStr;
 
-use crate::consts::StringConsts;
+use crate::consts::{Bindings, Consts, Fold};
 use crate::layout::{Layout, ShaderRef};
 use crate::{At, Unsupported};
 
-/// State shared by the emitters of all shaders of one module.
+/// A guard parameter's value a module assumes: (shader, parameter, value).
+pub(crate) type Assumption = (ShaderRef, SmolStr, f32);
+
+/// State shared by the emitters of all shaders of one module. (Cloned to try a branch a guard may drop.)
+#[derive(Clone)]
 pub(crate) struct Shared {
     pub strings: Vec<SmolStr>,
     pub layout: Layout,
@@ -49,6 +53,11 @@ pub(crate) struct Shared {
     pub tex_lights: std::collections::BTreeSet<usize>,
     /// `Options::texture_lookups`.
     pub texture_lookups: bool,
+    /// User functions emitted so far: (shader index, function). A function is emitted at its first call, so
+    /// one that is never called (or called only from dead code) is not generated at all.
+    pub emitted_fns: Vec<(usize, FunctionId)>,
+    /// Guard parameters that decided a branch: (shader, parameter, value) (`Module::assumed`).
+    pub assumed: Vec<Assumption>,
 }
 
 impl Shared {
@@ -65,6 +74,8 @@ impl Shared {
             tex_sites: 0,
             tex_lights: std::collections::BTreeSet::new(),
             texture_lookups: false,
+            emitted_fns: Vec::new(),
+            assumed: Vec::new(),
         }
     }
 
@@ -112,7 +123,7 @@ pub(crate) struct ShaderInfo<'a> {
     /// `s` for the surface, `l0`, `l1`, … for the lights.
     pub prefix: String,
     pub role: ShaderRef,
-    pub consts: StringConsts,
+    pub consts: Consts,
     /// The shader kind's globals the shader names.
     pub globals: FxHashMap<SmolStr, VarId>,
     /// Lengths of open-array formals, from their call sites.
@@ -120,7 +131,7 @@ pub(crate) struct ShaderInfo<'a> {
 }
 
 impl<'a> ShaderInfo<'a> {
-    pub fn new(typed: &'a TypedShader, role: ShaderRef, bindings: &[(SmolStr, SmolStr)]) -> ShaderInfo<'a> {
+    pub fn new(typed: &'a TypedShader, role: ShaderRef, bindings: &Bindings) -> ShaderInfo<'a> {
         let prefix = match role {
             ShaderRef::Surface => "s".to_string(),
             ShaderRef::Light(k) => format!("l{k}"),
@@ -153,7 +164,7 @@ impl<'a> ShaderInfo<'a> {
             typed,
             prefix,
             role,
-            consts: crate::consts::string_consts(typed, bindings),
+            consts: crate::consts::consts(typed, bindings),
             globals,
             open_lens: open_lens.into_iter().filter_map(|(v, n)| n.map(|n| (v, n))).collect(),
         }
@@ -278,10 +289,52 @@ impl<'s, 'a> Emitter<'s, 'a> {
     }
 
     pub fn const_str(&self, e: hir::ExprId) -> Option<SmolStr> {
-        crate::consts::const_str(self.typed(), &self.info().consts, e)
+        Fold::new(self.typed(), &self.info().consts).str(e)
     }
 
     pub fn const_cond(&self, e: hir::ExprId) -> Option<bool> {
-        crate::consts::const_cond(self.typed(), &self.info().consts, e)
+        Fold::new(self.typed(), &self.info().consts).cond(e)
+    }
+
+    /// The truth of a condition that guard parameters (uniform float parameters the shader never assigns,
+    /// with this module's values) decide, and the (shader, parameter, value) triples it read.
+    pub fn guard_cond(&self, e: hir::ExprId) -> Option<(bool, Vec<Assumption>)> {
+        let info = self.info();
+        let fold = Fold::with_params(info.typed, &info.consts);
+        let c = fold.cond(e)?;
+        let used = fold
+            .used
+            .borrow()
+            .iter()
+            .map(|v| (info.role, info.typed.body.vars[*v].name.clone(), info.consts.params[v]))
+            .collect();
+        Some((c, used))
+    }
+
+    /// Where a folded condition indexes a known string array with a run-time index, the interpreter still
+    /// checks the index: `_ = rsl_index(…)` sets the error bit as it would stop. (Operands a short circuit or
+    /// a `?:` may skip are not checked.)
+    pub fn index_checks(&mut self, e: hir::ExprId) {
+        let typed = self.typed();
+        let body = &typed.body;
+        match &body.exprs[e] {
+            &Expr::Index { base, index } => {
+                if let Expr::Var(v) = body.exprs[base]
+                    && let Some(items) = self.info().consts.arrays.get(&v)
+                    && crate::consts::const_float(typed, index).is_none()
+                {
+                    let n = items.len();
+                    let i = self.expr(index);
+                    self.line(&format!("_ = rsl_index({i}, {n}u);"));
+                }
+            }
+            Expr::Binary { op: hir::BinaryOp::And | hir::BinaryOp::Or, lhs, .. } => self.index_checks(*lhs),
+            Expr::Ternary { cond, .. } => self.index_checks(*cond),
+            _ => {
+                for c in body.children(e) {
+                    self.index_checks(c);
+                }
+            }
+        }
     }
 }
