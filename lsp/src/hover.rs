@@ -105,7 +105,7 @@ fn expr_hover(
     if let Some(line) = cache_line(ctx, loc, typed, analysis, group) {
         paragraph(&mut out, &line);
     }
-    let counts = cost::expr_cost(typed, root);
+    let counts = analysis::expr_cost(typed, root);
     let cost = match counts.instructions {
         0 => "Cost: no instructions.".to_string(),
         _ => format!("Cost: {} per evaluation.", cost::describe(&counts)),

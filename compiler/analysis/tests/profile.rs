@@ -4,7 +4,7 @@
 
 use std::collections::BTreeMap;
 
-use analysis::{Analysis, Counts, Status, profile};
+use analysis::{Analysis, Counts, Status, expr_cost, profile};
 use hir::{BodySourceMap, ExprId, TypedShader, check_shader, lower_shader};
 use la_arena::ArenaMap;
 
@@ -144,6 +144,22 @@ surface ops(float Kd = 0.5) {
     let p = profile(&f.typed, &all, &all);
     assert_eq!(p.varying, Expect { arithmetic: 1, ..Expect::default() }.counts());
     assert_eq!(p.dynamic, p.varying);
+}
+
+#[test]
+fn one_expression_costs_its_operands_and_the_functions_it_calls() {
+    let f = fixture(
+        r#"
+float twice(float x) { return x * 2 + x; }
+surface one(float Kd = 0.5) {
+    Ci = Cs * twice(Kd * 3);
+}
+"#,
+    );
+    // `Kd * 3`, then the body of `twice`: `*` and `+`.
+    assert_eq!(expr_cost(&f.typed, f.call("twice(Kd * 3)")), Expect { arithmetic: 3, ..Expect::default() }.counts());
+    // The whole shader adds `Cs * …`.
+    assert_eq!(profile(&f.typed, &none(), &none()).complete, Expect { arithmetic: 4, ..Expect::default() }.counts());
 }
 
 #[test]

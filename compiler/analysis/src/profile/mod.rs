@@ -88,6 +88,29 @@ pub fn profile(shader: &hir::TypedShader, varying: &Analysis, dynamic: &Analysis
     Profile { shader: shader.body.shader.name.clone(), complete, varying, dynamic }
 }
 
+/// What evaluating `expr` once costs in the Complete column's model: its operands and the bodies of the user
+/// functions it calls included (the editor's hover shows it beside the shader's profile).
+pub fn expr_cost(shader: &hir::TypedShader, expr: ExprId) -> Counts {
+    if u32::from(expr.into_raw()) as usize >= shader.body.exprs.len() {
+        return Counts::default();
+    }
+    let mut cache = VaryingCache::default();
+    let mut walker = Walker {
+        body: &shader.body,
+        info: &shader.inference,
+        analysis: None,
+        cache: &mut cache,
+        counts: Counts::default(),
+        touched: false,
+        calls: Vec::new(),
+    };
+    let ctx = Context { statuses: None, call_context: None, varying: Rc::default() };
+    walker.expr(&ctx, expr);
+    let mut counts = walker.counts;
+    counts.finish();
+    counts
+}
+
 impl Profile {
     /// The thesis-style table: one row per kind of instruction (subsets indented under their totals, one row per
     /// message-passing kind that occurs in any column), one column per portion.
