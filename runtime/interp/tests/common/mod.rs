@@ -1,4 +1,6 @@
 //! Shared helpers for the interpreter tests: compile RSL text (no preprocessing) into programs, build batches.
+//! Each test crate uses some of them.
+#![allow(dead_code)]
 
 use std::sync::Arc;
 
