@@ -116,6 +116,19 @@ impl Type {
     pub fn element(self) -> Type {
         Type::scalar(self.base)
     }
+
+    /// How many image channels an output of this type takes in the deep framebuffer: 1 for a float, 3 for a
+    /// point, vector, normal or color, 16 for a matrix; 0 (not stored) for arrays, strings and the rest. The
+    /// renderer's cache layout and the editor's hovers both count with it.
+    pub fn image_channels(self) -> usize {
+        match self.base {
+            _ if self.is_array() => 0,
+            BaseType::Float => 1,
+            BaseType::Matrix => 16,
+            b if b.is_triple() || b == BaseType::Color => 3,
+            _ => 0,
+        }
+    }
 }
 
 impl fmt::Display for Type {

@@ -5,7 +5,7 @@
 //! triple or color three, a matrix sixteen.
 
 use db::ShaderLoc;
-use hir::{BaseType, Body, Expr, ExprId, ShaderKind, VarKind};
+use hir::{Body, Expr, ExprId, ShaderKind, VarKind};
 use rustc_hash::FxHashMap;
 use smol_str::SmolStr;
 
@@ -88,12 +88,12 @@ pub(crate) fn cache_layout(ctx: &FileCtx<'_>, loc: ShaderLoc<'_>) -> Result<Cach
         .iter()
         .map(|p| &body.vars[p.var])
         .filter(|v| matches!(v.kind, VarKind::ShaderParam { output: true }))
-        .filter(|v| v.detail() == hir::Detail::Varying && !v.ty.is_array())
-        .map(|v| channels_of(v.ty.base))
+        .filter(|v| v.detail() == hir::Detail::Varying)
+        .map(|v| v.ty.image_channels())
         .sum();
     let mut layout = CacheLayout { slots: Vec::new(), by_expr: FxHashMap::default(), by_global: FxHashMap::default() };
     for slot in &specialized.slots {
-        let components = if slot.ty.is_array() { 0 } else { channels_of(slot.ty.base) };
+        let components = slot.ty.image_channels();
         let at = layout.slots.len();
         let global = match &slot.source {
             specialize::SlotSource::Expr { expr, .. } => {
@@ -116,14 +116,4 @@ pub(crate) fn cache_layout(ctx: &FileCtx<'_>, loc: ShaderLoc<'_>) -> Result<Cach
         channel += components;
     }
     Ok(layout)
-}
-
-/// Channels a value of `base` takes (0: the renderer stores none).
-fn channels_of(base: BaseType) -> usize {
-    match base {
-        BaseType::Float => 1,
-        BaseType::Matrix => 16,
-        b if b.is_triple() || b == BaseType::Color => 3,
-        _ => 0,
-    }
 }

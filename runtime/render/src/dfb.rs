@@ -62,15 +62,10 @@ fn slots_of(program: &Program) -> Vec<CacheSlot> {
     let mut out = Vec::new();
     for p in &program.params {
         let varying = program.body().vars[p.var].detail() == hir::Detail::Varying;
-        if !p.output || !varying || p.ty.is_array() {
+        let components = p.ty.image_channels();
+        if !p.output || !varying || components == 0 {
             continue;
         }
-        let components = match p.ty.base {
-            hir::BaseType::Float => 1,
-            hir::BaseType::Matrix => 16,
-            b if b.is_triple() || b == hir::BaseType::Color => 3,
-            _ => continue,
-        };
         out.push(CacheSlot { param: p.name.clone(), channel, components });
         channel += components;
     }
