@@ -31,17 +31,7 @@ const TOLERANCE: f32 = 1e-4;
 const MIN_ADDITIVE: usize = 40;
 
 fn compile(name: &str, text: &str) -> Result<Arc<TypedShader>, String> {
-    let parse = syntax::parse_file(text);
-    if let Some(e) = parse.errors().first() {
-        return Err(format!("{name}: syntax error {e:?}"));
-    }
-    let tree = parse.tree();
-    let index = hir::item_tree(&tree).shaders.iter().position(|s| s.name == name).ok_or("no such shader")?;
-    let typed = hir::check_shader(&hir::lower_shader(&tree, index));
-    match typed.diagnostics.iter().find(|d| d.severity == syntax::Severity::Error) {
-        Some(d) => Err(format!("{name}: {}", d.message)),
-        None => Ok(Arc::new(typed)),
-    }
+    corpus::check_text(name, text).map(Arc::new).map_err(|errors| errors.join("\n"))
 }
 
 /// `Ci` and `Oi` of one run.

@@ -28,23 +28,10 @@ use specialize::SlotSource;
 const MIN_SPECIALIZED: usize = 45;
 
 fn compile(name: &str, text: &str) -> Result<Arc<Program>, String> {
-    let parse = syntax::parse_file(text);
-    if let Some(e) = parse.errors().first() {
-        return Err(format!("{name}: syntax error {e:?}\n{text}"));
+    match corpus::check_text(name, text) {
+        Ok(typed) => Ok(Arc::new(Program::new(Arc::new(typed)))),
+        Err(errors) => Err(format!("{}\n{text}", errors.join("\n"))),
     }
-    let tree = parse.tree();
-    let index = hir::item_tree(&tree).shaders.iter().position(|s| s.name == name).ok_or("no such shader")?;
-    let typed = hir::check_shader(&hir::lower_shader(&tree, index));
-    let errors: Vec<String> = typed
-        .diagnostics
-        .iter()
-        .filter(|d| d.severity == syntax::Severity::Error)
-        .map(|d| format!("{} at {:?}: `{}`", d.message, d.range, &text[d.range]))
-        .collect();
-    if !errors.is_empty() {
-        return Err(format!("{name}: {}\n{text}", errors.join("\n")));
-    }
-    Ok(Arc::new(Program::new(Arc::new(typed))))
 }
 
 fn run(

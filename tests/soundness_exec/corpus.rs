@@ -44,6 +44,28 @@ pub struct Corpus {
     pub shaders: Vec<Shader>,
 }
 
+/// Parses and checks shader `name` of RSL `text` (no preprocessing: the specializer's outputs and printer round
+/// trips are self-contained): the typed shader, or each syntax or type error with the text it covers.
+#[allow(dead_code)] // the specialize and additivity tests use it, not the soundness test
+pub fn check_text(name: &str, text: &str) -> Result<TypedShader, Vec<String>> {
+    let parse = syntax::parse_file(text);
+    if let Some(e) = parse.errors().first() {
+        return Err(vec![format!("{name}: syntax error {e:?}")]);
+    }
+    let tree = parse.tree();
+    let Some(index) = hir::item_tree(&tree).shaders.iter().position(|s| s.name == name) else {
+        return Err(vec![format!("{name}: no such shader")]);
+    };
+    let typed = hir::check_shader(&hir::lower_shader(&tree, index));
+    let errors: Vec<String> = typed
+        .diagnostics
+        .iter()
+        .filter(|d| d.severity == Severity::Error)
+        .map(|d| format!("{name}: {} at {:?}: `{}`", d.message, d.range, &text[d.range]))
+        .collect();
+    if errors.is_empty() { Ok(typed) } else { Err(errors) }
+}
+
 pub fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
