@@ -96,6 +96,26 @@ fn the_unedited_preview_is_the_reference() {
     assert!(warm.ci.iter().any(|c| c[0] > 0.05), "the image is lit");
 }
 
+/// The edit sequences both caching tests replay: intensity and colour edits, a move, two lights at once, none.
+fn edit_frames(engine: &Engine) -> Vec<Vec<Edit>> {
+    vec![
+        vec![edit("key.intensity=40")],
+        vec![edit("key.intensity=41"), edit("key.lightcolor=[1 0.2 0.2]")],
+        vec![moved(engine, "spot", [0.5, -0.5, 0.25])],
+        vec![edit("tag.intensity=4")],
+        vec![edit("sun.to=[1 -1 1]"), edit("amb.intensity=0.2")],
+        vec![],
+    ]
+}
+
+/// Each frame rendered evaluating every light, then with the caches: the two frames.
+fn with_and_without_caches(engine: &mut Engine, edits: &[Edit]) -> (rerender::Frame, rerender::Frame) {
+    engine.set_light_cache(false);
+    let all = engine.render(edits).unwrap();
+    engine.set_light_cache(true);
+    (all, engine.render(edits).unwrap())
+}
+
 #[test]
 fn light_caching_is_bit_identical_and_costs_one_light() {
     let (_, include, dfb) = common::precomputed("caching");
@@ -104,19 +124,8 @@ fn light_caching_is_bit_identical_and_costs_one_light() {
     engine.set_contribution_cache(false);
     let batches = engine.warm_frame().unwrap().stats.batches;
     let lights = engine.light_handles().len() as u64;
-    let frames = [
-        vec![edit("key.intensity=40")],
-        vec![edit("key.intensity=41"), edit("key.lightcolor=[1 0.2 0.2]")],
-        vec![moved(&engine, "spot", [0.5, -0.5, 0.25])],
-        vec![edit("tag.intensity=4")],
-        vec![edit("sun.to=[1 -1 1]"), edit("amb.intensity=0.2")],
-        vec![],
-    ];
-    for f in &frames {
-        engine.set_light_cache(false);
-        let all = engine.render(f).unwrap();
-        engine.set_light_cache(true);
-        let cached = engine.render(f).unwrap();
+    for f in &edit_frames(&engine) {
+        let (all, cached) = with_and_without_caches(&mut engine, f);
         assert_eq!(common::bits(&cached), common::bits(&all), "edits {f:?}");
         assert!(all.stats.lights_cached == 0 && all.stats.lights_run > 0);
     }
@@ -156,18 +165,8 @@ fn contribution_caching_runs_the_edited_light_alone_and_matches_every_light() {
     assert!(!summed.is_empty(), "no additive material: {additivity:?}");
     // `weird` keeps the brightest light: not a sum, so it keeps light results.
     assert!(additivity.iter().any(|(_, a)| *a != specialize::Additivity::Additive), "{additivity:?}");
-    let frames = [
-        vec![edit("key.intensity=40")],
-        vec![edit("key.intensity=41"), edit("key.lightcolor=[1 0.2 0.2]")],
-        vec![moved(&engine, "spot", [0.5, -0.5, 0.25])],
-        vec![edit("sun.to=[1 -1 1]"), edit("amb.intensity=0.2")],
-        vec![],
-    ];
-    for f in &frames {
-        engine.set_light_cache(false);
-        let all = engine.render(f).unwrap();
-        engine.set_light_cache(true);
-        let cached = engine.render(f).unwrap();
+    for f in &edit_frames(&engine) {
+        let (all, cached) = with_and_without_caches(&mut engine, f);
         let (max, _) = rerender::verify::compare(&cached, &all.ci, &all.oi);
         assert!(max <= 1e-6, "edits {f:?}: contribution caching differs from every light by {max}");
     }
