@@ -235,6 +235,37 @@ fn making_kd_editable_grows_the_dynamic_region_and_refreshes_the_editor() {
     client.shutdown();
 }
 
+/// A CRLF document with a comment in 'é' and '𝄞' before the code: the hover lands on `diffuse` at the column
+/// each encoding counts (UTF-16: '𝄞' is two units; UTF-8: bytes), and the semantic token for it starts there.
+#[test]
+fn positions_are_exact_with_crlf_and_non_ascii_text_in_both_encodings() {
+    let text = "surface s(float Kd = 1) {\r\n    /* é𝄞 */ Ci = Kd * diffuse(normalize(N));\r\n}\r\n";
+    let line = "    /* é𝄞 */ Ci = Kd * diffuse(normalize(N));";
+    let byte = line.find("diffuse").unwrap();
+    for (utf8, column) in [(false, line[..byte].encode_utf16().count()), (true, byte)] {
+        let (mut client, init) = Client::start(&root(), json!({}), capabilities(utf8));
+        let legend = Legend::of(&init);
+        let uri = "file:///tmp/relit-lsp-positions.sl";
+        client.open(uri, text);
+        let params = json!({ "textDocument": { "uri": uri }, "position": { "line": 1, "character": column } });
+        let hover = client.request("textDocument/hover", params).unwrap();
+        let value = hover["contents"]["value"].as_str().unwrap_or_default();
+        assert!(value.contains("diffuse("), "utf8={utf8}: {value}");
+        assert_eq!(hover["range"]["start"], json!({ "line": 1, "character": column }), "utf8={utf8}");
+        let data =
+            client.request("textDocument/semanticTokens/full", json!({ "textDocument": { "uri": uri } })).unwrap();
+        let tokens = decode_tokens(data["data"].as_array().unwrap());
+        let function = legend.types.iter().position(|t| t == "function").unwrap() as u32;
+        assert!(
+            tokens
+                .iter()
+                .any(|&(l, start, len, kind, _)| l == 1 && start == column as u32 && len == 7 && kind == function),
+            "utf8={utf8}: no `diffuse` token at 2:{column}: {tokens:?}"
+        );
+        client.shutdown();
+    }
+}
+
 #[test]
 fn include_paths_come_from_initialization_options_workspace_configuration_and_relit_toml() {
     let dir = std::env::temp_dir().join(format!("relit-lsp-includes-{}", std::process::id()));
