@@ -152,7 +152,9 @@ fn demo(options: &DemoOptions) -> Result<String, String> {
 }
 
 /// The GPU row: the same edits on the GPU re-render engine (lavapipe without a GPU), saying which materials
-/// ran on the CPU instead and why; "not available" with the reason where there is no adapter.
+/// ran on the CPU instead and why; "not available" with the reason where there is no adapter. Named "one light +
+/// cache (GPU)" when some material's frame was combined from per-light contributions kept on the GPU (additive
+/// materials: each timed edit dispatches the edited light alone).
 fn gpu_row(engine: &mut Engine, edits: &[Edit], repeats: usize, full_ci: &[[f32; 3]], full_oi: &[[f32; 3]]) -> Row {
     let ctx = match gpu::GpuContext::new() {
         Ok(c) => std::sync::Arc::new(c),
@@ -167,20 +169,23 @@ fn gpu_row(engine: &mut Engine, edits: &[Edit], repeats: usize, full_ci: &[[f32;
     };
     engine.attach_gpu(ctx);
     let mut times = Vec::new();
-    let mut first = None;
+    let (mut first, mut last) = (None, None);
+    let mut cached_materials = 0;
     // The first frame compiles the kernels: timed frames come after it.
     for k in 0..=repeats {
         let mut edits = edits.to_vec();
-        if k > 0 {
-            if let Ok(e) = Edit::parse(&format!("key.intensity={}", 2.2 + 0.01 * k as f64)) {
-                edits[0] = e;
-            }
+        if k > 0
+            && let Ok(e) = Edit::parse(&format!("key.intensity={}", 2.2 + 0.01 * k as f64))
+        {
+            edits[0] = e;
         }
         match engine.render_gpu(&edits) {
             Ok(frame) => {
                 if k > 0 {
                     times.push(frame.stats.wall.as_secs_f64() * 1e3);
+                    cached_materials = cached_materials.max(engine.gpu_contribution_materials().len());
                 }
+                last = Some(frame.stats);
                 first.get_or_insert(frame);
             }
             Err(e) => {
@@ -189,19 +194,37 @@ fn gpu_row(engine: &mut Engine, edits: &[Edit], repeats: usize, full_ci: &[[f32;
         }
     }
     let frame = first.expect("one frame");
+    let stats = last.expect("one frame");
     let fallbacks = engine.gpu_fallbacks();
     let adapter = engine.gpu_adapter().unwrap_or("?").to_string();
-    let note = if fallbacks.is_empty() {
+    let mut note = if fallbacks.is_empty() {
         format!("every material on the GPU ({adapter})")
     } else {
+        // Materials grouped by their first refused construct (one light's lookup often refuses them all).
+        let mut groups: Vec<(String, Vec<String>)> = Vec::new();
+        for f in fallbacks {
+            let why = f.reasons.first().cloned().unwrap_or_default();
+            match groups.iter_mut().find(|(w, _)| *w == why) {
+                Some((_, names)) => names.push(format!("`{}`", f.shader)),
+                None => groups.push((why, vec![format!("`{}`", f.shader)])),
+            }
+        }
+        let which: Vec<String> = groups.iter().map(|(why, names)| format!("{}: {why}", names.join(", "))).collect();
         format!(
-            "{} of {} materials fell back to the CPU ({adapter}; `relit verify --backend gpu` says why)",
+            "{} of {} materials fell back to the CPU ({adapter}): {}",
             fallbacks.len(),
-            engine.scene().materials.len()
+            engine.scene().materials.len(),
+            which.join("; ")
         )
     };
+    if cached_materials > 0 {
+        note.push_str(&format!(
+            "; {cached_materials} material(s) keep per-light contributions on the GPU; last frame: {} lights run, {} from the caches",
+            stats.lights_run, stats.lights_cached
+        ));
+    }
     Row {
-        name: "re-render on the GPU, all lights",
+        name: if cached_materials > 0 { "one light + cache (GPU)" } else { "re-render on the GPU, all lights" },
         ms: rerender::verify::median(times),
         error: Some(rerender::verify::compare(&frame, full_ci, full_oi).0),
         note,

@@ -113,7 +113,7 @@ fn print_report(report: &rerender::verify::VerifyReport, backend: VerifyBackend)
     if backend != VerifyBackend::Cpu {
         let (vs, abs) = report.gpu_vs_cpu();
         println!(
-            "gpu ({}): max error {:.3e}, rmse {:.3e}, median frame {:.2} ms (every light evaluated; first frame with \
+            "gpu ({}): max error {:.3e}, rmse {:.3e}, median frame {:.2} ms (one light + cache for additive materials; first frame with \
              module compilation {:.1} ms), {} material(s) on the CPU; against the CPU preview {:.3e} (max abs {:.3e})",
             report.gpu_adapter.as_deref().unwrap_or("?"),
             report.gpu_max_abs_error(),

@@ -6,7 +6,9 @@
 //! - **Uniforms** (`@binding(1)`, read-only storage): word 0 is the point count `n` (as u32 bits); then the
 //!   surface's uniform parameters, every light's parameters, uniform globals (`E`, `time`, …) and the coordinate
 //!   systems the shaders name (each 32 words: the matrix to "current", then its inverse). Every parameter has a
-//!   *bound* flag word: 0 means "not bound: compute the shader's default", as the interpreter does.
+//!   *bound* flag word: 0 means "not bound: compute the shader's default", as the interpreter does. Last, when
+//!   the module has lights, the light mask ([`SlotKind::LightMask`]: one word per light, 0 = on), so that a
+//!   dispatch can run any subset of the lights (the re-render engine's contribution caching).
 //! - **Outputs** (`@binding(2)`, read-write storage), structure of arrays like the inputs: `Ci`, `Oi`, the
 //!   surface's output parameters, and the error word (see [`ERROR_BITS`]).
 
@@ -32,6 +34,9 @@ pub enum SlotKind {
     Space(Option<ShaderRef>),
     /// The per-point error word (outputs only).
     Error,
+    /// The light mask (uniforms only): one word per light of the module, in `lights` order; 0.0 (the default)
+    /// runs the light, any other value makes the module behave as if the light were not in the scene.
+    LightMask,
 }
 
 /// One named value in a buffer.
@@ -76,6 +81,11 @@ pub struct Layout {
 impl Layout {
     pub(crate) fn new() -> Layout {
         Layout { uniform_words: 1, ..Layout::default() }
+    }
+
+    /// The light mask: one uniform word per light (0.0 runs it); `None` for a module without lights.
+    pub fn light_mask(&self) -> Option<&Slot> {
+        self.uniforms.iter().find(|s| s.kind == SlotKind::LightMask)
     }
 
     pub fn point_input(&self, name: &str) -> Option<&Slot> {

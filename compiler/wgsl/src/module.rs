@@ -68,6 +68,7 @@ pub fn generate(surface: &TypedShader, lights: &[&TypedShader], options: &Option
     emit_eval_lights(&mut sh, &infos);
     emit_shader(&mut sh, &infos, 0);
     let entry = emit_entry(&mut sh, &infos);
+    emit_light_mask(&mut sh, infos.len() - 1);
     if !sh.tex_lights.is_empty() {
         emit_capture_wrappers(&mut sh, &infos);
     }
@@ -270,11 +271,25 @@ fn emit_eval_lights(sh: &mut Shared, infos: &[ShaderInfo<'_>]) {
         "// The lights at the light-loop point p (the interpreter keeps them while p does not change).\n\
          fn rsl_eval_lights(p: vec3f, n: vec3f, e: vec3f) {\n    if (rsl_lights_valid && all(p == rsl_lights_at)) {\n        return;\n    }\n",
     );
-    for info in &infos[1..] {
-        f.push_str(&format!("    {}_run(p, n, e);\n", info.prefix));
+    for (k, info) in infos[1..].iter().enumerate() {
+        f.push_str(&format!("    if (rsl_light_on({k}u)) {{\n        {}_run(p, n, e);\n    }}\n", info.prefix));
     }
     f.push_str("    rsl_lights_at = p;\n    rsl_lights_valid = true;\n}\n\n");
     sh.fns.push_str(&f);
+}
+
+/// The light mask, the last uniforms: `rsl_light_on(k)` is false for a light the dispatch leaves out, and every
+/// place that visits the lights (`rsl_eval_lights`, `illuminance`, `ambient`, `diffuse`, `specular`, `phong`)
+/// then skips it, as if it were not in the scene. All words 0 (what the executor starts with): every light.
+fn emit_light_mask(sh: &mut Shared, lights: usize) {
+    if lights == 0 {
+        return;
+    }
+    let o = sh.layout.add_uniform(SlotKind::LightMask, "__lights_off", Type::FLOAT, lights as u32);
+    sh.fns.push_str(&format!(
+        "// Whether light k runs in this dispatch (the light mask: one uniform word per light, 0 = on).\n\
+         fn rsl_light_on(k: u32) -> bool {{\n    return rsl_uni[{o}u + k] == 0.0f;\n}}\n\n"
+    ));
 }
 
 /// The names of the per-point neighbour inputs (index + 1 of the neighbouring pixel, 0 for none).

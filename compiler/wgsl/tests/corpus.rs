@@ -76,3 +76,23 @@ fn studio_spot_slide_lookup_is_experimental() {
     }
     assert!(module.source.contains("fn l0_body(") && module.source.contains("rsl_texture("));
 }
+
+/// The light mask: the last uniforms, one word per light, and every place that visits the lights asks it
+/// (`rsl_eval_lights`, `ambient()` and `diffuse()` in matte: one guard each per light). A module without lights
+/// has none. (That a masked light is as if absent is checked on the GPU: `runtime/gpu/tests/equivalence.rs`.)
+#[test]
+fn the_light_mask_guards_every_light() {
+    let corpus = Corpus::load();
+    let lights = standard_lights(&corpus);
+    let light_refs: Vec<&hir::TypedShader> = lights.iter().map(|s| &*s.typed).collect();
+    let matte = corpus.find("matte").expect("matte");
+    let module = generate(&matte.typed, &light_refs, &Options::default()).expect("matte generates");
+    let mask = module.layout.light_mask().expect("a module with lights has a mask");
+    assert_eq!(mask.words as usize, light_refs.len());
+    assert_eq!(mask.offset + mask.words, module.layout.uniform_words, "the mask is last");
+    for k in 0..light_refs.len() {
+        assert_eq!(module.source.matches(&format!("rsl_light_on({k}u)")).count(), 3, "light {k}");
+    }
+    let alone = generate(&matte.typed, &[], &Options::default()).expect("matte without lights");
+    assert!(alone.layout.light_mask().is_none() && !alone.source.contains("rsl_light_on"));
+}

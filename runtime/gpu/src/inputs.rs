@@ -16,7 +16,7 @@ pub struct Inputs {
 
 impl Inputs {
     /// Inputs for `n` points: every parameter unbound (its default is computed), `Cs`, `Os` and `Oi` white, other
-    /// globals zero, every coordinate system the identity.
+    /// globals zero, every coordinate system the identity, every light on.
     pub fn new(layout: &Layout, n: usize) -> Inputs {
         let mut inputs = Inputs {
             n,
@@ -102,6 +102,17 @@ impl Inputs {
             self.uniforms[flag as usize] = 1.0;
         }
         true
+    }
+
+    /// The lights this dispatch runs (the module's light mask, `wgsl::SlotKind::LightMask`): `None` every light
+    /// (the default), `Some(ks)` only the lights at those indices of the module's `lights` — the others behave
+    /// as if they were not in the scene. A module without lights ignores it.
+    pub fn set_lights(&mut self, only: Option<&[usize]>) {
+        let Some(slot) = self.layout.light_mask().cloned() else { return };
+        for k in 0..slot.words as usize {
+            let on = only.is_none_or(|ks| ks.contains(&k));
+            self.uniforms[slot.offset as usize + k] = if on { 0.0 } else { 1.0 };
+        }
     }
 
     /// A coordinate system's matrix to "current" (its inverse is computed here, in f64 as the interpreter does).

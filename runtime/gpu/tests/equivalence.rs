@@ -184,7 +184,22 @@ fn compare(
     n: usize,
     seed: u64,
 ) -> f32 {
+    compare_masked(surface, surface_params, lights, None, options, n, seed)
+}
+
+/// `compare` where the GPU module has every light of `lights` but its light mask runs only those of `only`, and
+/// the CPU runs with only those lights in the scene.
+fn compare_masked(
+    surface: &str,
+    surface_params: &[(&str, P)],
+    lights: &[LightSetup],
+    only: Option<&[usize]>,
+    options: &Options,
+    n: usize,
+    seed: u64,
+) -> f32 {
     let Some(ctx) = context() else { return 0.0 };
+    let kept = |k: usize| only.is_none_or(|ks| ks.contains(&k));
     let pts = points(n, seed);
     // ---- CPU
     let mut instance = Instance::new(program(surface), matrix::translation([0.1, 0.2, 0.3]));
@@ -214,12 +229,14 @@ fn compare(
     let seeds: Vec<u32> = (0..n as u32).collect();
     let grid = Grid::isolated(n);
     let object = matrix::translation([0.0, 0.5, 1.0]);
+    let scene_lights: Vec<Instance> =
+        light_instances.iter().enumerate().filter(|(k, _)| kept(*k)).map(|(_, l)| l.clone()).collect();
     let call = ShadeCall {
         env: &TestEnv,
         grid: &grid,
         seeds: &seeds,
         object_to_current: object,
-        lights: &light_instances,
+        lights: &scene_lights,
         displacement_params: None,
         surface_params: None,
         observer: None,
@@ -262,6 +279,7 @@ fn compare(
         };
         inputs.set_space(owner, &name, &m);
     }
+    inputs.set_lights(only);
     let gpu_start = std::time::Instant::now();
     let out = kernel.run(ctx, &inputs).unwrap_or_else(|e| panic!("{surface}: {e}"));
     let gpu_time = gpu_start.elapsed();
@@ -321,6 +339,17 @@ fn standard_surfaces_match_the_interpreter() {
             20 + k as u64,
         );
         compare("metal", &[], setup, &Options::default(), 2000, 30 + k as u64);
+    }
+}
+
+/// The light mask: a module generated with every light, run with some of them masked out, equals the interpreter
+/// with only the kept lights in the scene (none, each alone, a pair) — ambient, diffuse and specular included.
+#[test]
+fn a_masked_light_is_as_if_absent() {
+    let setup = &setups()[0];
+    let params = [("roughness", P::F(0.2)), ("specularcolor", P::C([1.0, 0.8, 0.6]))];
+    for only in [vec![0], vec![1], vec![2], vec![0, 2]] {
+        compare_masked("plastic", &params, setup, Some(&only), &Options::default(), 500, 40);
     }
 }
 

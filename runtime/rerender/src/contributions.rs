@@ -80,6 +80,19 @@ impl BatchContributions {
     }
 }
 
+/// A frame from kept outputs, as [`BatchContributions::frame`] combines them: `base + Σ (one − base)` in f64, or
+/// `None` when one is not finite (the caller then evaluates every light). The GPU path's contribution caching.
+pub(crate) fn combine(base: &Outputs, alone: &[&Outputs]) -> Option<Outputs> {
+    let finite = |o: &Outputs| o.ci.iter().chain(&o.oi).all(|c| c.iter().all(|v| v.is_finite()));
+    if !finite(base) || !alone.iter().all(|o| finite(o)) {
+        return None;
+    }
+    Some(Outputs {
+        ci: sum(&base.ci, alone.iter().map(|o| o.ci.as_slice())),
+        oi: sum(&base.oi, alone.iter().map(|o| o.oi.as_slice())),
+    })
+}
+
 /// `base + Σ (one − base)` per pixel and channel, in f64.
 fn sum<'a>(base: &[[f32; 3]], alone: impl Iterator<Item = &'a [[f32; 3]]> + Clone) -> Vec<[f32; 3]> {
     base.iter()

@@ -136,9 +136,9 @@ pub struct Engine {
     maps: SceneMaps,
     next_version: u64,
     pool: Option<rayon::ThreadPool>,
-    light_cache: bool,
+    pub(crate) light_cache: bool,
     /// Whether additive materials keep their lights' contributions (with `light_cache`).
-    contribution_cache: bool,
+    pub(crate) contribution_cache: bool,
     /// The frame rendered when the engine opened (every light evaluated once, the cache filled).
     warm: Option<Frame>,
     /// For runtime errors in light shaders: their source lines.
@@ -420,6 +420,7 @@ impl Engine {
     pub fn light_cache_bytes(&self) -> usize {
         self.caches.iter().map(BatchLights::approx_bytes).sum::<usize>()
             + self.contributions.iter().map(BatchContributions::approx_bytes).sum::<usize>()
+            + self.gpu_kept_bytes()
     }
 
     /// Per material with a re-render program: its name and whether its lights' contributions are cached (with the

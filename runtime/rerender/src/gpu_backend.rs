@@ -12,10 +12,18 @@
 //! (the edited values for an edited light; points already in "current" space, as the CPU binds them) and its
 //! shader space; the scene's named spaces.
 //!
-//! What the GPU path recomputes: every frame runs the whole re-render program **and every light of the
-//! material** at every pixel — there is no light cache on the GPU (the CPU path's cache is what makes it cost
-//! one light there). Exactness does not depend on it: the GPU evaluates what the CPU evaluates, with the
-//! interpreter's semantics.
+//! Contribution caching on the GPU (as `contributions.rs` on the CPU): for a material whose re-render program
+//! is a proven sum of per-light terms (`MaterialRt::additivity`), the kernel keeps the downloaded outputs of
+//! the dispatch with **no light** and with **each light alone** (the module's light mask,
+//! `gpu::Inputs::set_lights`), each tagged with the uniform words that light reads (its parameters, their
+//! bound flags and its spaces: exactly what the dispatch depended on). A frame dispatches only the lights whose
+//! words changed (an edit: the edited light alone) and combines `out(∅) + Σₖ (out({k}) − out(∅))` in f64 with
+//! `contributions::combine`; where a kept output is not finite it dispatches every light at once instead. A
+//! new module (other string bindings, other assumed switches) starts with nothing kept. Other materials, and
+//! every material with [`Engine::set_gpu_contribution_cache`] off, run one dispatch with every light. The
+//! frame's `lights_run` counts lights dispatched (a dispatch with every light counts each), `lights_cached` the
+//! kept contributions used. Kept outputs are tagged by the words a light reads rather than by the engine's
+//! light versions, so [`Engine::invalidate`] does not force a GPU re-run (it would give the same bits).
 //!
 //! A material the WGSL back end refuses (an [`wgsl::Unsupported`]: derivatives of varying values, texture
 //! lookups, string processing, …) is rendered on the CPU path — never silently: [`Engine::gpu_fallbacks`]
@@ -31,6 +39,7 @@ use rustc_hash::FxHashMap;
 use smol_str::SmolStr;
 use wgsl::{At, Options, ShaderRef, SlotKind};
 
+use crate::contributions::{Outputs, combine};
 use crate::edit::Edit;
 use crate::engine::{Engine, Frame};
 use crate::{Error, compile};
@@ -115,6 +124,10 @@ pub(crate) struct GpuState {
     kernels: FxHashMap<(usize, StringKey), Vec<Built>>,
     /// The materials the last GPU frame rendered on the CPU.
     fallbacks: Vec<Fallback>,
+    /// Whether additive materials keep their lights' contributions on the GPU path.
+    contribution_cache: bool,
+    /// The materials whose last GPU frame was combined from kept contributions.
+    contribution_materials: Vec<usize>,
 }
 
 struct PointData {
@@ -137,6 +150,16 @@ struct GpuKernel {
     ci: (usize, usize),
     oi: (usize, usize),
     error: Option<usize>,
+    /// Contribution caching (additive materials): the outputs with no light and with each light alone.
+    kept: Kept,
+}
+
+/// The kept dispatches of one kernel: `out(∅)` and, per light of the module, the words the light read and
+/// `out({k})`.
+#[derive(Default)]
+struct Kept {
+    base: Option<Outputs>,
+    alone: Vec<Option<(Vec<u32>, Outputs)>>,
 }
 
 /// The words of a uniform value (`false` for strings, which are compile-time constants).
@@ -149,6 +172,20 @@ fn uniform_words(v: &Value, out: &mut Vec<f32>) -> bool {
         Value::Str(_) | Value::Void => return false,
     }
     true
+}
+
+/// The uniform words light `k` of a module reads (its parameters with their bound flags, its spaces), as bits:
+/// what a dispatch of the light alone depends on besides the surface's fixed uniforms.
+fn light_words(inputs: &gpu::Inputs, k: usize) -> Vec<u32> {
+    let mut words = Vec::new();
+    for s in &inputs.layout().uniforms {
+        if s.kind == SlotKind::Param(ShaderRef::Light(k)) || s.kind == SlotKind::Space(Some(ShaderRef::Light(k))) {
+            let (o, w) = (s.offset as usize, s.words as usize);
+            words.extend(inputs.uniforms[o..o + w].iter().map(|x| x.to_bits()));
+            words.extend(s.flag.map(|f| inputs.uniforms[f as usize].to_bits()));
+        }
+    }
+    words
 }
 
 /// The words of a value at `n` points, point after point.
@@ -237,7 +274,41 @@ impl Engine {
             let neighbours = gpu::neighbour_inputs(nb);
             points[material] = Some(PointData { pixels, globals, params, neighbours });
         }
-        self.gpu = Some(GpuState { ctx, points, kernels: FxHashMap::default(), fallbacks: Vec::new() });
+        self.gpu = Some(GpuState {
+            ctx,
+            points,
+            kernels: FxHashMap::default(),
+            fallbacks: Vec::new(),
+            contribution_cache: true,
+            contribution_materials: Vec::new(),
+        });
+    }
+
+    /// With `false`, every GPU frame shades each material in one dispatch with all its lights; with `true` (the
+    /// default) additive materials keep each light's contribution and dispatch only the lights that changed.
+    /// (`Engine::set_light_cache(false)` and `set_contribution_cache(false)` turn it off too, as on the CPU.)
+    pub fn set_gpu_contribution_cache(&mut self, on: bool) {
+        if let Some(g) = &mut self.gpu {
+            g.contribution_cache = on;
+        }
+    }
+
+    /// Bytes the GPU path's kept dispatches hold (for [`Engine::light_cache_bytes`]).
+    pub(crate) fn gpu_kept_bytes(&self) -> usize {
+        let size = |o: &Outputs| (o.ci.len() + o.oi.len()) * 12;
+        let Some(g) = &self.gpu else { return 0 };
+        g.kernels
+            .values()
+            .flatten()
+            .filter_map(|b| b.result.as_ref().ok())
+            .map(|k| k.kept.base.as_ref().map_or(0, size) + k.kept.alone.iter().flatten().map(|(_, o)| size(o)).sum::<usize>())
+            .sum()
+    }
+
+    /// The materials (indices) whose last [`Engine::render_gpu`] frame was combined from kept per-light
+    /// contributions on the GPU.
+    pub fn gpu_contribution_materials(&self) -> &[usize] {
+        self.gpu.as_ref().map_or(&[], |g| &g.contribution_materials)
     }
 
     /// The adapter of the attached GPU path.
@@ -267,8 +338,9 @@ impl Engine {
         let start = Instant::now();
         let mut frame = self.base_frame();
         let mut on_cpu = vec![false; self.materials.len()];
-        let GpuState { ctx, points, kernels, fallbacks } = state;
+        let GpuState { ctx, points, kernels, fallbacks, contribution_cache, contribution_materials } = state;
         fallbacks.clear();
+        contribution_materials.clear();
         for (material, points) in points.iter().enumerate() {
             let Some(points) = points else { continue };
             let key = (material, self.string_key(material));
@@ -296,7 +368,12 @@ impl Engine {
                     fallbacks.push(fallback.clone());
                 }
                 Ok(k) => {
-                    self.dispatch(ctx, material, k, points, &mut frame)?;
+                    let additive = self.materials[material].additivity == specialize::Additivity::Additive;
+                    // The engine's switches govern both paths: light caching off evaluates every light.
+                    let keep = additive && *contribution_cache && self.light_cache && self.contribution_cache;
+                    if self.shade_material(ctx, material, k, points, keep, &mut frame)? {
+                        contribution_materials.push(material);
+                    }
                     frame.stats.gpu_materials += 1;
                 }
             }
@@ -426,18 +503,63 @@ impl Engine {
         let oi = slot("Oi").unwrap_or((usize::MAX, 0));
         let error = module.layout.outputs.iter().find(|s| s.kind == SlotKind::Error).map(|s| s.offset as usize);
         let base_uniforms = inputs.uniforms.clone();
-        Ok((GpuKernel { kernel, inputs, base_uniforms, ci, oi, error }, module.assumed))
+        Ok((GpuKernel { kernel, inputs, base_uniforms, ci, oi, error, kept: Kept::default() }, module.assumed))
     }
 
-    /// Binds this frame's light parameters and spaces, runs the dispatch and writes the material's pixels.
-    fn dispatch(
+    /// Shades the material's pixels into `frame`: with `contributions`, from the kept dispatches with no light and
+    /// each light alone (dispatching those whose words changed); else (or when a kept output is not finite) one
+    /// dispatch with every light. Returns whether the kept contributions made the frame.
+    fn shade_material(
         &self,
         ctx: &GpuContext,
         material: usize,
         k: &mut GpuKernel,
         points: &PointData,
+        contributions: bool,
         frame: &mut Frame,
-    ) -> Result<(), Error> {
+    ) -> Result<bool, Error> {
+        self.bind_lights(material, k);
+        let lights = self.materials[material].lights.len();
+        let mut outputs = None;
+        if contributions {
+            k.inputs.set_lights(Some(&[]));
+            if k.kept.base.is_none() {
+                k.kept.base = Some(self.dispatch(ctx, material, k, points)?);
+            }
+            k.kept.alone.resize_with(lights, || None);
+            for light in 0..lights {
+                let words = light_words(&k.inputs, light);
+                if k.kept.alone[light].as_ref().is_some_and(|(w, _)| *w == words) {
+                    frame.stats.lights_cached += 1;
+                    continue;
+                }
+                k.inputs.set_lights(Some(&[light]));
+                let out = self.dispatch(ctx, material, k, points)?;
+                k.kept.alone[light] = Some((words, out));
+                frame.stats.lights_run += 1;
+            }
+            let base = k.kept.base.as_ref().expect("set above");
+            let alone: Vec<&Outputs> = k.kept.alone.iter().flatten().map(|(_, o)| o).collect();
+            outputs = combine(base, &alone);
+        }
+        let combined = outputs.is_some();
+        let outputs = match outputs {
+            Some(o) => o,
+            None => {
+                k.inputs.set_lights(None);
+                frame.stats.lights_run += lights as u64;
+                self.dispatch(ctx, material, k, points)?
+            }
+        };
+        for (i, &p) in points.pixels.iter().enumerate() {
+            frame.ci[p as usize] = outputs.ci[i];
+            frame.oi[p as usize] = outputs.oi[i];
+        }
+        Ok(combined)
+    }
+
+    /// Binds this frame's light parameters and spaces (every light on).
+    fn bind_lights(&self, material: usize, k: &mut GpuKernel) {
         let m = &self.materials[material];
         k.inputs.uniforms.copy_from_slice(&k.base_uniforms);
         for (idx, &l) in m.lights.iter().enumerate() {
@@ -454,6 +576,12 @@ impl Engine {
                 }
             }
         }
+    }
+
+    /// Runs the dispatch as bound and downloads the material's `Ci`/`Oi` per pixel (in `points` order); a
+    /// point with error bits is the interpreter's runtime error.
+    fn dispatch(&self, ctx: &GpuContext, material: usize, k: &GpuKernel, points: &PointData) -> Result<Outputs, Error> {
+        let m = &self.materials[material];
         let out = k
             .kernel
             .run(ctx, &k.inputs)
@@ -462,6 +590,7 @@ impl Engine {
         let read = |(o, w): (usize, usize), i: usize| -> [f32; 3] {
             if w < 3 { [0.0; 3] } else { [out.data[o * n + i], out.data[(o + 1) * n + i], out.data[(o + 2) * n + i]] }
         };
+        let mut outputs = Outputs { ci: Vec::with_capacity(n), oi: Vec::with_capacity(n) };
         for (i, &p) in points.pixels.iter().enumerate() {
             if let Some(e) = k.error {
                 let bits = out.data[e * n + i] as u32;
@@ -480,10 +609,10 @@ impl Engine {
                     ));
                 }
             }
-            frame.ci[p as usize] = read(k.ci, i);
-            frame.oi[p as usize] = read(k.oi, i);
+            outputs.ci.push(read(k.ci, i));
+            outputs.oi.push(read(k.oi, i));
         }
-        Ok(())
+        Ok(outputs)
     }
 
     /// One refused construct: where (file:line and the line's text, in the re-render program or a light), in

@@ -335,7 +335,10 @@ pub fn run(options: &VerifyOptions, precompute: Precompute<'_>) -> Result<Verify
         let gpu = match &options.gpu {
             None => None,
             Some(_) => {
+                // As on the CPU, time a frame in which the edited lights change: the recorded scene, then the edit
+                // again (additive materials dispatch the edited lights alone).
                 engine.render_gpu(&e)?;
+                engine.render_gpu(&[])?;
                 let frame = engine.render_gpu(&e)?;
                 let (max_abs_error, rmse) = compare(&frame, &ci, &oi);
                 let (vs_cpu, _) = compare(&frame, &preview.ci, &preview.oi);

@@ -4,6 +4,8 @@
 //! ≤ 1e-5 (relative above 1), no NaN/Inf where the reference has none. The production scene reports which
 //! materials the WGSL back end refuses and why (they render on the CPU, and the image must still be right).
 //! Constant strings and `printf` in a light run on the GPU; a string only known at run time is refused.
+//! Contribution caching on the GPU: a sequence of single-light edits dispatches the edited light alone per
+//! material and still equals the CPU preview, the full render and the all-lights dispatch.
 //! Without an adapter the tests print why and pass (install lavapipe: mesa-vulkan-drivers, libvulkan1).
 
 mod common;
@@ -262,4 +264,91 @@ fn a_string_not_known_at_generation_is_refused() {
     assert!(reasons.contains("`match` cannot run on the GPU") && reasons.contains("not known"), "{reasons}");
     // Rendered on the CPU instead: still the right image.
     assert!(r.gpu_vs_cpu().0 <= 1e-5);
+}
+
+/// Two materials (plastic, matte) under an ambient, a point and a distant light, 32 × 24 pixels.
+const CONTRIBUTION_SCENE: &str = r#"Option "searchpath" "shader" ["SEARCH"]
+Format 32 24 1
+PixelSamples 1 1
+Projection "perspective" "fov" [40]
+Translate 0 0 5
+WorldBegin
+  LightSource "ambientlight" 1 "intensity" [0.05]
+  LightSource "pointlight" 2 "intensity" [30] "from" [2 2 -5]
+  LightSource "distantlight" 3 "intensity" [0.3] "from" [0 1 0] "to" [0 0 0]
+  AttributeBegin
+    Surface "plastic" "roughness" [0.1]
+    Color [0.8 0.1 0.08]
+    Sphere 1 -1 1 360
+  AttributeEnd
+  AttributeBegin
+    Surface "matte" "Kd" [0.7]
+    Color [0.5 0.5 0.5]
+    Polygon "P" [-6 -1 -3  -6 -1 12  6 -1 12  6 -1 -3]
+  AttributeEnd
+WorldEnd
+"#;
+
+#[test]
+fn contribution_caching_on_the_gpu_runs_the_edited_light_alone() {
+    use rerender::verify::{compare, reference_render};
+    use rerender::{Edit, Engine, EngineOptions};
+    let Some(ctx) = context() else { return };
+    let dir = common::temp_dir("gpu-contributions");
+    let search: Vec<String> = common::standard_shader_path().iter().map(|p| p.to_string_lossy().into_owned()).collect();
+    let scene = dir.join("contributions.rib");
+    std::fs::write(&scene, CONTRIBUTION_SCENE.replace("SEARCH", &search.join(":"))).expect("scene written");
+    let dfb = dir.join("contributions.dfb.exr");
+    common::specializer_precompute(&scene, &[], &dfb).unwrap_or_else(|e| panic!("{e}"));
+    let mut loaded = render::load_scene(&scene, &[]).expect("scene loads");
+    let include_paths = loaded.shaders.search_path().to_vec();
+    let mut engine = Engine::open(&dfb, &EngineOptions { include_paths, threads: None }).expect("engine opens");
+    engine.attach_gpu(ctx);
+    let first = engine.render_gpu(&[]).expect("first GPU frame");
+    let cached_materials = engine.gpu_contribution_materials().len() as u64;
+    assert_eq!(first.stats.cpu_fallback_materials, 0, "{:?}", engine.gpu_fallbacks());
+    assert_eq!(cached_materials, 2, "both materials are additive and keep their contributions");
+    assert_eq!(first.stats.lights_run, 3 * cached_materials, "the first frame runs every light alone");
+    // Each frame changes one light against the frame before.
+    let sequence: [&[&str]; 4] = [
+        &["2.intensity=12"],
+        &["2.intensity=20"],
+        &["2.intensity=20", "3.intensity=0.8"],
+        &["2.intensity=20", "3.intensity=0.8", "1.lightcolor=[0.2 0.3 1]"],
+    ];
+    let mut worst = (0.0f64, 0.0f64, 0.0f64);
+    for texts in sequence {
+        let edits: Vec<Edit> = texts.iter().map(|t| Edit::parse(t).expect("edit")).collect();
+        let gpu = engine.render_gpu(&edits).expect("GPU frame");
+        assert_eq!(engine.gpu_contribution_materials().len() as u64, cached_materials);
+        assert_eq!(
+            (gpu.stats.lights_run, gpu.stats.lights_cached),
+            (cached_materials, 2 * cached_materials),
+            "{texts:?}: one light per material runs"
+        );
+        let cpu = engine.render(&edits).expect("CPU frame");
+        let (ci, oi, _) = reference_render(&mut loaded, &edits, None).expect("full render");
+        engine.set_gpu_contribution_cache(false);
+        let all = engine.render_gpu(&edits).expect("all-lights GPU frame");
+        engine.set_gpu_contribution_cache(true);
+        assert!(engine.gpu_contribution_materials().is_empty());
+        assert_eq!(all.stats.lights_run, 3 * cached_materials);
+        let vs_cpu = compare(&gpu, &cpu.ci, &cpu.oi).0;
+        let vs_full = compare(&gpu, &ci, &oi).0;
+        let vs_all = compare(&gpu, &all.ci, &all.oi).0;
+        println!(
+            "{texts:?}: GPU + cache vs CPU {vs_cpu:.3e}, vs full render {vs_full:.3e}, vs all-lights dispatch {vs_all:.3e}"
+        );
+        assert!(vs_cpu <= 1e-5 && vs_full <= 1e-5, "{texts:?}: {vs_cpu} {vs_full}");
+        assert!(vs_all <= 1e-6, "{texts:?}: the sum differs from the all-lights dispatch by {vs_all}");
+        worst = (worst.0.max(vs_cpu), worst.1.max(vs_full), worst.2.max(vs_all));
+    }
+    // Back to the recorded scene: the three edited lights run again, nothing else.
+    let back = engine.render_gpu(&[]).expect("GPU frame");
+    assert_eq!(back.stats.lights_run, 3 * cached_materials);
+    let again = engine.render_gpu(&[]).expect("GPU frame");
+    assert_eq!((again.stats.lights_run, again.stats.lights_cached), (0, 3 * cached_materials));
+    assert_eq!(again.ci, back.ci);
+    println!("worst: vs CPU {:.3e}, vs full {:.3e}, vs all lights {:.3e}", worst.0, worst.1, worst.2);
+    let _ = std::fs::remove_dir_all(&dir);
 }

@@ -4,7 +4,9 @@
 //! private variables; `rsl_eval_lights(P, N, E)` runs every light when the light-loop point changes. In the
 //! surface, `illuminance` is one WGSL loop over the lights whose category matches (known at compile time), with
 //! the cone test; `ambient`, `diffuse`, `specular` and `phong` add the lights' terms in the interpreter's order;
-//! `lightsource("p", v)` reads parameter `p` of the light the loop is visiting.
+//! `lightsource("p", v)` reads parameter `p` of the light the loop is visiting. Each of them skips a light the
+//! dispatch's light mask leaves out (`rsl_light_on(k)`, see `module.rs`): the module then computes what it
+//! would without that light in the scene.
 
 use hir::{BaseType, ExprId, LightLoopKind, StmtId, Type, VarId};
 use smol_str::SmolStr;
@@ -65,7 +67,7 @@ impl<'s, 'a> Emitter<'s, 'a> {
         for (i, &light) in lights.iter().enumerate() {
             let info = &self.lights()[light];
             let (l, cl, ol) = (info.global(self.sh, "L"), info.global(self.sh, "Cl"), info.global(self.sh, "Ol"));
-            let lit = format!("{}_g_lit", info.prefix);
+            let lit = format!("rsl_light_on({light}u) && {}_g_lit", info.prefix);
             let keyword = if i == 0 { "if" } else { "} else if" };
             self.line(&format!("{keyword} ({k} == {i}u) {{"));
             self.indent += 1;
@@ -174,7 +176,7 @@ impl<'s, 'a> Emitter<'s, 'a> {
                 for k in 0..self.lights().len() {
                     let info = &self.lights()[k];
                     let cl = info.global(self.sh, "Cl");
-                    self.line(&format!("if (!{}_g_executed) {{", info.prefix));
+                    self.line(&format!("if (rsl_light_on({k}u) && !{}_g_executed) {{", info.prefix));
                     self.line(&format!("    {acc} = {acc} + {cl};"));
                     self.line("}");
                 }
@@ -193,7 +195,7 @@ impl<'s, 'a> Emitter<'s, 'a> {
                 for k in 0..self.lights().len() {
                     let info = &self.lights()[k];
                     let (l, cl) = (info.global(self.sh, "L"), info.global(self.sh, "Cl"));
-                    let mut test = format!("{}_g_lit", info.prefix);
+                    let mut test = format!("rsl_light_on({k}u) && {}_g_lit", info.prefix);
                     if let Some(var) = uniform_float_param(info, flag) {
                         test = format!("{test} && !({} != 0.0f)", info.var(var));
                     }
