@@ -223,8 +223,17 @@ fn gpu_row(engine: &mut Engine, edits: &[Edit], repeats: usize, full_ci: &[[f32;
             stats.lights_run, stats.lights_cached
         ));
     }
+    let all_fell_back = !fallbacks.is_empty() && stats.gpu_materials == 0;
+    let name = if cached_materials > 0 {
+        "one light + cache (GPU)"
+    } else if all_fell_back {
+        // Every material ran on the CPU path (with its caches): the row times the GPU engine, not the GPU.
+        "GPU path (every material on the CPU)"
+    } else {
+        "re-render on the GPU, all lights"
+    };
     Row {
-        name: if cached_materials > 0 { "one light + cache (GPU)" } else { "re-render on the GPU, all lights" },
+        name,
         ms: rerender::verify::median(times),
         error: Some(rerender::verify::compare(&frame, full_ci, full_oi).0),
         note,
