@@ -301,7 +301,10 @@ impl Engine {
             .values()
             .flatten()
             .filter_map(|b| b.result.as_ref().ok())
-            .map(|k| k.kept.base.as_ref().map_or(0, size) + k.kept.alone.iter().flatten().map(|(_, o)| size(o)).sum::<usize>())
+            .map(|k| {
+                k.kept.base.as_ref().map_or(0, size)
+                    + k.kept.alone.iter().flatten().map(|(_, o)| size(o)).sum::<usize>()
+            })
             .sum()
     }
 
