@@ -25,6 +25,7 @@ pub mod edit;
 pub mod engine;
 pub mod gpu_backend;
 pub mod scene;
+mod setup;
 pub mod verify;
 
 use std::fmt;
