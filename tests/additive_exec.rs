@@ -22,7 +22,7 @@ use analysis::{Options, SeedSet};
 use corpus::Corpus;
 use hir::{ShaderKind, TypedShader};
 use interp::{Globals, Instance, Program, ShadeCall, Value};
-use scene::{Batch, LightPrograms, TestEnv};
+use scene::{Batch, LightPrograms, TestEnv, triples};
 use specialize::{Additivity, SlotSource};
 
 /// Largest error of `all` against `none + Σ (single − none)`, relative above 1.
@@ -37,13 +37,6 @@ fn compile(name: &str, text: &str) -> Result<Arc<TypedShader>, String> {
 /// `Ci` and `Oi` of one run.
 #[derive(Clone)]
 struct Outputs([Vec<[f32; 3]>; 2]);
-
-fn triples(g: &Globals, name: &str) -> Vec<[f32; 3]> {
-    match g.get(name) {
-        Some(Value::Triple(l)) => l.to_varying(g.n),
-        _ => vec![[0.0; 3]; g.n],
-    }
-}
 
 /// Runs `inst` from the globals `start` with `lights`: its outputs, and its parameters after the run.
 fn run(
@@ -95,17 +88,6 @@ fn additivity_error(
     Ok(worst)
 }
 
-fn light_programs(corpus: &Corpus) -> LightPrograms {
-    let get = |name: &str| corpus.find(name).unwrap_or_else(|| panic!("corpus light `{name}`")).program.clone();
-    LightPrograms {
-        ambient: get("ambientlight"),
-        point: get("pointlight"),
-        distant: get("distantlight"),
-        spot: get("spotlight"),
-        studio: corpus.find("studio_spot").map(|s| s.program.clone()),
-    }
-}
-
 /// The re-render program of a surface and how to shade with it from the slots its precompute wrote.
 struct Rerender {
     typed: Arc<TypedShader>,
@@ -151,7 +133,7 @@ fn reason(verdict: &Additivity) -> Option<&str> {
 #[test]
 fn additive_surfaces_render_the_sum_of_their_single_light_contributions() {
     let corpus = Corpus::load();
-    let programs = light_programs(&corpus);
+    let programs = LightPrograms::from_corpus(&corpus);
     let mut additive: Vec<String> = Vec::new();
     let mut refused: BTreeMap<String, Vec<String>> = BTreeMap::new();
     let mut refused_and_broken = 0;

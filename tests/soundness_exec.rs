@@ -236,17 +236,6 @@ fn empty_string(body: &hir::Body, e: ExprId) -> bool {
     }
 }
 
-fn light_programs(corpus: &Corpus) -> LightPrograms {
-    let get = |name: &str| corpus.find(name).unwrap_or_else(|| panic!("corpus light `{name}`")).program.clone();
-    LightPrograms {
-        ambient: get("ambientlight"),
-        point: get("pointlight"),
-        distant: get("distantlight"),
-        spot: get("spotlight"),
-        studio: corpus.find("studio_spot").map(|s| s.program.clone()),
-    }
-}
-
 /// Whether a violation is on the expected list.
 fn expected(shader: &str, variant: &str, place: &str) -> Option<usize> {
     EXPECTED_UNSOUND.iter().position(|(s, v, p)| *s == shader && *v == variant && place.contains(p))
@@ -257,7 +246,7 @@ fn static_expressions_keep_their_values_when_editable_inputs_change() {
     let start = Instant::now();
     let corpus = Corpus::load();
     let loaded = start.elapsed();
-    let lights = light_programs(&corpus);
+    let lights = LightPrograms::from_corpus(&corpus);
     let checker = Checker { lights: &lights };
     // Surfaces, and the RSL 2.0 classes (which may be surfaces; listed as skipped).
     let surfaces: Vec<&Shader> =
@@ -414,7 +403,7 @@ fn builtin_calls(shader: &Shader, name: &str) -> Vec<ExprId> {
 #[test]
 fn dynamic_expressions_do_change_and_unseeded_edits_are_caught() {
     let corpus = Corpus::load();
-    let lights = light_programs(&corpus);
+    let lights = LightPrograms::from_corpus(&corpus);
     let matte = corpus.find("matte").expect("matte");
     let batch = scene::batch(7);
     let inst = Instance::new(matte.program.clone(), batch.surface_to_current);
@@ -487,7 +476,7 @@ surface fx_counts_in_loops(float Kd = 1; float n = 3) {
 #[test]
 fn fixtures_for_rare_paths() {
     let corpus = Corpus::load();
-    let lights = light_programs(&corpus);
+    let lights = LightPrograms::from_corpus(&corpus);
     let checker = Checker { lights: &lights };
     let fixtures = Corpus::inline("fixtures", FIXTURES);
     let mut failures = Vec::new();

@@ -21,7 +21,7 @@ use analysis::{Options, SeedSet};
 use corpus::Corpus;
 use hir::ShaderKind;
 use interp::{Globals, Instance, Program, ShadeCall, Value};
-use scene::{Batch, LightPrograms, TestEnv};
+use scene::{Batch, LightPrograms, TestEnv, triples};
 use specialize::SlotSource;
 
 /// At least this many corpus surfaces must go through all four checks.
@@ -48,13 +48,6 @@ fn run(
     interp::run(inst, globals, &call).map(|r| r.params).map_err(|e| e.to_string())
 }
 
-fn triples(g: &Globals, name: &str) -> Vec<[f32; 3]> {
-    match g.get(name) {
-        Some(Value::Triple(l)) => l.to_varying(g.n),
-        _ => vec![[0.0; 3]; g.n],
-    }
-}
-
 /// The largest error between two colour planes: absolute, relative above 1; NaN against NaN is no error.
 fn max_error(a: &[[f32; 3]], b: &[[f32; 3]]) -> f32 {
     let mut worst = 0.0f32;
@@ -71,21 +64,10 @@ fn max_error(a: &[[f32; 3]], b: &[[f32; 3]]) -> f32 {
     worst
 }
 
-fn light_programs(corpus: &Corpus) -> LightPrograms {
-    let get = |name: &str| corpus.find(name).unwrap_or_else(|| panic!("corpus light `{name}`")).program.clone();
-    LightPrograms {
-        ambient: get("ambientlight"),
-        point: get("pointlight"),
-        distant: get("distantlight"),
-        spot: get("spotlight"),
-        studio: corpus.find("studio_spot").map(|s| s.program.clone()),
-    }
-}
-
 #[test]
 fn specialized_shaders_rerender_what_the_full_shader_renders() {
     let corpus = Corpus::load();
-    let programs = light_programs(&corpus);
+    let programs = LightPrograms::from_corpus(&corpus);
     let mut passed = Vec::new();
     let mut refused: Vec<String> = Vec::new();
     let mut failures: Vec<String> = Vec::new();

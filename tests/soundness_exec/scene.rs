@@ -237,6 +237,29 @@ pub struct LightPrograms {
     pub studio: Option<Arc<Program>>,
 }
 
+impl LightPrograms {
+    /// The standard lights of the corpus, and `studio_spot` when the corpus has it.
+    pub fn from_corpus(corpus: &crate::corpus::Corpus) -> LightPrograms {
+        let get = |name: &str| corpus.find(name).unwrap_or_else(|| panic!("corpus light `{name}`")).program.clone();
+        LightPrograms {
+            ambient: get("ambientlight"),
+            point: get("pointlight"),
+            distant: get("distantlight"),
+            spot: get("spotlight"),
+            studio: corpus.find("studio_spot").map(|s| s.program.clone()),
+        }
+    }
+}
+
+/// A colour or point output of a run, per point (zeros when the run left it unset).
+#[allow(dead_code)] // the specializer and additivity tests read outputs this way, not the soundness test
+pub fn triples(g: &Globals, name: &str) -> Vec<[f32; 3]> {
+    match g.get(name) {
+        Some(Value::Triple(l)) => l.to_varying(g.n),
+        _ => vec![[0.0; 3]; g.n],
+    }
+}
+
 /// `from` around the patch's centre: above and to one side, mostly in front of it but sometimes level with or a
 /// little behind it (so some points face away from the light).
 fn position_near(rng: &mut fastrand::Rng, center: V3) -> V3 {

@@ -3,6 +3,9 @@
 //! Max abs error ≤ 1e-5 (relative above 1), and no NaN/Inf where the CPU has none. Without an adapter the tests
 //! print why and pass (install lavapipe: mesa-vulkan-drivers, libvulkan1).
 
+// The corpus loader of the WGSL back end's tests (this crate uses some of it).
+#[allow(dead_code)]
+#[path = "../../../compiler/wgsl/tests/common/mod.rs"]
 mod common;
 
 use std::sync::{Arc, OnceLock};

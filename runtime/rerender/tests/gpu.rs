@@ -54,35 +54,7 @@ fn verify(
 #[test]
 fn gpu_previews_equal_full_renders_and_the_cpu() {
     let Some(ctx) = context() else { return };
-    let standard = [
-        "matte",
-        "plastic",
-        "metal",
-        "shinymetal",
-        "paintedplastic",
-        "pointlight",
-        "distantlight",
-        "spotlight",
-        "ambientlight",
-        "constant",
-        "bumpy",
-    ];
-    let hard = [
-        "backfacing",
-        "grazing_light",
-        "grazing_view",
-        "inside_sphere",
-        "intensity_huge",
-        "intensity_tiny",
-        "light_far",
-        "light_near",
-        "light_on_surface",
-        "roughness_huge",
-        "roughness_tiny",
-        "spot_narrow_far",
-        "zero_area",
-        "zero_normal",
-    ];
+    let (standard, hard) = (common::corpus_scenes("standard"), common::corpus_scenes("hard"));
     let mut failures = Vec::new();
     let (mut on_gpu, mut scenes) = (0, 0);
     // Two edits per standard scene, one per hard case (the CPU path's own test runs four of each).

@@ -8,38 +8,10 @@ mod common;
 fn standard_scenes_rerender_what_the_host_renderer_renders() {
     let root = common::root();
     let mut failures = Vec::new();
-    let standard = [
-        "matte",
-        "plastic",
-        "metal",
-        "shinymetal",
-        "paintedplastic",
-        "pointlight",
-        "distantlight",
-        "spotlight",
-        "ambientlight",
-        "constant",
-        "bumpy",
-    ];
-    let hard = [
-        "backfacing",
-        "grazing_light",
-        "grazing_view",
-        "inside_sphere",
-        "intensity_huge",
-        "intensity_tiny",
-        "light_far",
-        "light_near",
-        "light_on_surface",
-        "roughness_huge",
-        "roughness_tiny",
-        "spot_narrow_far",
-        "zero_area",
-        "zero_normal",
-    ];
+    let (standard, hard) = (common::corpus_scenes("standard"), common::corpus_scenes("hard"));
     let scenes = standard.iter().map(|n| ("standard", n)).chain(hard.iter().map(|n| ("hard", n)));
     for (folder, name) in scenes {
-        let name = *name;
+        let name = name.as_str();
         let scene = root.join(format!("corpus/scenes/{folder}/{name}.rib"));
         let dir = common::temp_dir(&format!("spec-{name}"));
         let options = rerender::verify::VerifyOptions {

@@ -16,6 +16,17 @@ pub fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../..").canonicalize().expect("the workspace root")
 }
 
+/// The scene names (file stems) of `corpus/scenes/<folder>/*.rib`, sorted: every scene the corpus ships there.
+pub fn corpus_scenes(folder: &str) -> Vec<String> {
+    let dir = root().join("corpus/scenes").join(folder);
+    let mut names: Vec<String> = std::fs::read_dir(&dir)
+        .unwrap_or_else(|e| panic!("{}: {e}", dir.display()))
+        .filter_map(|e| e.ok()?.path().file_name()?.to_str()?.strip_suffix(".rib").map(str::to_string))
+        .collect();
+    names.sort();
+    names
+}
+
 pub fn standard_shader_path() -> Vec<PathBuf> {
     let r = root();
     vec![r.join("corpus/shaders/standard"), r.join("corpus/shaders/include")]
