@@ -91,3 +91,9 @@ pub fn validate(source: &str) -> Result<(), String> {
     validator.validate(&module).map_err(|e| e.emit_to_string(source))?;
     Ok(())
 }
+
+/// The prelude every module starts with (buffer bindings and the RSL library), for tests that call library
+/// functions directly from a kernel of their own (`runtime/gpu/tests/prelude_accuracy.rs`).
+pub fn prelude() -> String {
+    prelude::text()
+}

@@ -60,6 +60,7 @@ fn rsl_out_m(c: u32, m: mat4x4f) {
 /// The library, one part per shadeops module.
 pub(crate) const LIBRARY: &[&str] = &[
     include_str!("prelude/math.wgsl"),
+    include_str!("prelude/transcendental.wgsl"),
     include_str!("prelude/geometry.wgsl"),
     include_str!("prelude/matrix.wgsl"),
     include_str!("prelude/noise.wgsl"),

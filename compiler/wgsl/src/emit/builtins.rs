@@ -94,12 +94,12 @@ impl Emitter<'_, '_> {
             "radians" | "degrees" | "pow" | "inversesqrt" | "mod" | "sign" | "round" | "erf" | "erfc" | "step"
             | "smoothstep" | "length" | "normalize" | "distance" | "ptlined" | "reflect" | "refract"
             | "determinant" | "translate" | "scale" => format!("rsl_{name}({})", v.join(", ")),
-            "sin" | "cos" | "tan" | "asin" | "acos" | "exp" | "sqrt" | "floor" | "ceil" | "abs" => {
-                format!("{name}({})", a(0))
-            }
-            "atan" if v.len() == 1 => format!("atan({})", a(0)),
-            "atan" => format!("atan2({}, {})", a(0), a(1)),
-            "log" if v.len() == 1 => format!("log({})", a(0)),
+            // The prelude's own transcendental functions: GPU built-ins are too loose (prelude/transcendental.wgsl).
+            "sin" | "cos" | "tan" | "asin" | "acos" | "exp" => format!("rsl_{name}({})", a(0)),
+            "sqrt" | "floor" | "ceil" | "abs" => format!("{name}({})", a(0)),
+            "atan" if v.len() == 1 => format!("rsl_atan({})", a(0)),
+            "atan" => format!("rsl_atan2({}, {})", a(0), a(1)),
+            "log" if v.len() == 1 => format!("rsl_log({})", a(0)),
             "log" => format!("rsl_log_base({}, {})", a(0), a(1)),
             "min" | "max" => {
                 let f = if triple(0) { format!("rsl_{name}3") } else { format!("rsl_{name}") };

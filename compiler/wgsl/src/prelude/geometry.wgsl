@@ -116,7 +116,7 @@ fn rsl_in_cone(d: vec3f, axis: vec3f, angle: f32) -> bool {
         return true;
     }
     let denom = rsl_length(d) * rsl_length(axis);
-    return denom > 0.0f && rsl_dot(d, axis) >= cos(angle) * denom;
+    return denom > 0.0f && rsl_dot(d, axis) >= rsl_cos(angle) * denom;
 }
 
 // `specularbrdf` (runtime/interp/src/builtins/shading.rs): f32::max maps a NaN N.H to 0.

@@ -68,11 +68,13 @@ fn rsl_pow(x: f32, y: f32) -> f32 {
     return select(r, -r, x < 0.0f && y_odd);
 }
 
-// ax^y for a finite ax > 0, to a few ulp for any y. `exp2(y * log2(ax))` is not enough: GPU log2 is accurate
-// only in absolute terms near 1 (Vulkan: 2^-21), and y multiplies that error (a specular exponent of 1e4 made
-// it 4e-4). Here log2 of the mantissa m ∈ [√½, √2) comes from the atanh series (relative accuracy), the
-// products y·e and y·log2(m) keep their rounding errors (fma), and the integer part of the exponent is taken out
-// before exp2 (whose argument then lies in [-½, ½]).
+// ax^y for a finite ax > 0, within a few ulp of libm's powf for any y. `exp2(y * log2(ax))` in f32 is not
+// enough: y multiplies the error of log2 (a specular exponent of 1e4 made it 4e-4, and even an exact-to-an-ulp
+// log2 is 100 ulp off at y = 500). So log2(ax) = e + log2(m), m ∈ [√½, √2), is carried as a double-f32
+// (hi + lo, about 40 bits): ln m = 2 atanh(s) with s = (m - 1) / (m + 1) and its rounding error, the series
+// tail in f32, the product by 1/ln 2 with its error. y times it keeps the products' errors, and the integer
+// parts come out before anything is added, so the fraction left for exp2 is exact to ~2^-32. The products'
+// errors come from Dekker's split (`rsl_two_prod`), not `fma`: WGSL's `fma` may be unfused (lavapipe's is).
 fn rsl_pow_pos(ax: f32, y: f32) -> f32 {
     let fr = frexp(ax);
     var m = fr.fract;
@@ -81,34 +83,46 @@ fn rsl_pow_pos(ax: f32, y: f32) -> f32 {
         m = m * 2.0f;
         e = e - 1.0f;
     }
-    let s = (m - 1.0f) / (m + 1.0f);
+    // s = (m - 1) / (m + 1) + ds: m - 1 is exact, m + 1 = den + dden exactly.
+    let num = m - 1.0f;
+    let den = rsl_opaque(m + 1.0f);
+    let dden = m - (den - 1.0f); // den - 1 is exact (Sterbenz), so is this
+    let s = num / den;
+    let sd = rsl_two_prod(s, den);
+    let ds = (((num - sd.x) - sd.y) - s * dden) / den;
     let s2 = s * s;
-    let series = 1.0f + s2 * (0.33333334f + s2 * (0.2f + s2 * (0.14285715f + s2 * (0.11111111f + s2 * 0.09090909f))));
-    // 2 / ln 2: ln m = 2 atanh(s).
-    let lm = s * series * 2.8853900817779268f;
-    let p1 = y * e;
-    let p2 = y * lm;
-    let t = p1 + p2;
-    if (t > 300.0f) {
+    let tail = s * s2 * (2.0f / 3.0f + s2 * (2.0f / 5.0f + s2 * (2.0f / 7.0f + s2 * (2.0f / 9.0f + s2 * (2.0f / 11.0f)))));
+    // ln m = 2 s + (2 ds + tail), renormalized.
+    let l0 = 2.0f * s;
+    let l1 = 2.0f * ds + tail;
+    let lh = rsl_opaque(l0 + l1);
+    let ll = l1 - (lh - l0);
+    // log2 m = (lh + ll) (1/ln 2 as hi + lo).
+    let pc = rsl_two_prod(lh, 1.442695f);
+    let ph = pc.x;
+    let pl = pc.y + (lh * 1.9259630e-8f + ll * 1.442695f);
+    // t = y e + y ph + y pl, each product with its error; integer parts first.
+    let t1 = rsl_two_prod(y, e);
+    let t2 = rsl_two_prod(y, ph);
+    let q1 = t1.x;
+    let q2 = t2.x;
+    if (q1 + q2 > 300.0f) {
         return rsl_inf();
     }
-    if (t < -300.0f) {
+    if (q1 + q2 < -300.0f) {
         return 0.0f;
     }
-    let err = fma(y, e, -p1) + fma(y, lm, -p2);
-    let n1 = round(p1);
-    let r = (p1 - n1) + p2 + err;
-    let n2 = round(r);
-    let n = i32(n1 + n2);
-    let h = n / 2;
-    return ldexp(ldexp(exp2(r - n2), h), n - h);
+    let err = t1.y + t2.y + y * pl;
+    let n1 = round(q1);
+    let n2 = round(q2);
+    let f0 = ((q1 - n1) + (q2 - n2)) + err;
+    let n3 = round(f0);
+    let n = i32(n1) + i32(n2) + i32(n3);
+    return rsl_scale2(rsl_exp_reduced((f0 - n3) * 0.6931472f), n);
 }
 
 fn rsl_inversesqrt(x: f32) -> f32 {
     return 1.0f / sqrt(x);
-}
-fn rsl_log_base(x: f32, b: f32) -> f32 {
-    return log(x) / log(b);
 }
 
 // RenderMan's floored mod: a - b * floor(a / b).
@@ -225,7 +239,7 @@ fn rsl_erf(x: f32) -> f32 {
     let a = abs(x);
     let t = 1.0f / (1.0f + 0.3275911f * a);
     let poly = t * (0.2548296f + t * (-0.28449674f + t * (1.4214137f + t * (-1.4531521f + t * 1.0614054f))));
-    let y = 1.0f - poly * exp(-a * a);
+    let y = 1.0f - poly * rsl_exp(-a * a);
     return select(y, -y, x < 0.0f);
 }
 fn rsl_erfc(x: f32) -> f32 {

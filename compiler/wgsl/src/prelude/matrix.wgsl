@@ -151,8 +151,8 @@ fn rsl_rotation(angle: f32, axis: vec3f) -> mat4x4f {
     let x = axis.x / len;
     let y = axis.y / len;
     let z = axis.z / len;
-    let s = sin(angle);
-    let c = cos(angle);
+    let s = rsl_sin(angle);
+    let c = rsl_cos(angle);
     let t = 1.0f - c;
     return mat4x4f(
         t * x * x + c, t * x * y + s * z, t * x * z - s * y, 0.0f,
