@@ -25,14 +25,13 @@ pub use module::{NEIGHBOUR_INPUTS, generate};
 pub const WORKGROUP_SIZE: u32 = 64;
 
 /// What `generate` needs besides the shaders.
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone)]
 pub struct Options {
     /// Values of string parameters (light-type selectors, map and space names): strings are compile-time
     /// constants, so a scene's bindings are given here; a parameter without one takes its default.
     pub string_params: Vec<(ShaderRef, SmolStr, SmolStr)>,
-    /// Generates `texture()` lookups (`emit/texture.rs`) instead of refusing them. Off by default: on
-    /// lavapipe the production scene agrees with the CPU to 4e-5 only (above the 1e-5 bar) and its modules
-    /// take minutes to compile; see the README.
+    /// Generates `texture()` lookups (`emit/texture.rs`); off, they are refused (the material renders on the
+    /// CPU). On by default; [`Options::texture_lookups_from_env`] is the switch users have.
     pub texture_lookups: bool,
     /// Values of string-array parameters (`shadowmaps[]`), as `string_params`.
     pub string_array_params: Vec<(ShaderRef, SmolStr, Vec<SmolStr>)>,
@@ -43,7 +42,25 @@ pub struct Options {
     pub float_params: Vec<(ShaderRef, SmolStr, f32)>,
 }
 
+impl Default for Options {
+    fn default() -> Options {
+        Options {
+            string_params: Vec::new(),
+            texture_lookups: true,
+            string_array_params: Vec::new(),
+            float_params: Vec::new(),
+        }
+    }
+}
+
 impl Options {
+    /// Whether `texture()` runs on the GPU for this process: yes unless `RELIT_GPU_TEXTURES=0` (lavapipe takes
+    /// ~25 s to compile the production key light's module with its lookups; this sends those materials to the
+    /// CPU instead). The engine and the language server both ask this, so the editor's warnings match.
+    pub fn texture_lookups_from_env() -> bool {
+        std::env::var_os("RELIT_GPU_TEXTURES").is_none_or(|v| v != "0")
+    }
+
     pub fn with_string(mut self, shader: ShaderRef, name: &str, value: &str) -> Options {
         self.string_params.push((shader, SmolStr::new(name), SmolStr::new(value)));
         self

@@ -57,18 +57,18 @@ fn standard_shaders_snapshot() {
     }
 }
 
-/// `studio_spot` with a gel slide: refused by default; with `Options::texture_lookups` a validated module that
-/// names the map and reads the neighbour inputs its one-point lookup needs.
+/// `studio_spot` with a gel slide: a validated module that names the map and reads the neighbour inputs its
+/// one-point lookup needs; refused with `Options::texture_lookups` off.
 #[test]
-fn studio_spot_slide_lookup_is_experimental() {
+fn studio_spot_slide_lookup_runs_on_the_gpu() {
     let corpus = Corpus::load();
     let spot = corpus.find("studio_spot").expect("studio_spot");
     let matte = corpus.find("matte").expect("matte");
     let lights = [&*spot.typed];
     let options = Options::default().with_string(wgsl::ShaderRef::Light(0), "slidename", "gel.png");
-    let refused = generate(&matte.typed, &lights, &options).expect_err("texture is refused by default");
+    let off = Options { texture_lookups: false, ..options.clone() };
+    let refused = generate(&matte.typed, &lights, &off).expect_err("texture is refused when turned off");
     assert!(refused.iter().any(|u| u.reason.contains("texture")), "{refused:?}");
-    let options = Options { texture_lookups: true, ..options };
     let module = generate(&matte.typed, &lights, &options).unwrap_or_else(|e| panic!("{e:?}"));
     assert_eq!(module.textures, vec![smol_str::SmolStr::new("gel.png")]);
     for name in wgsl::NEIGHBOUR_INPUTS {

@@ -54,11 +54,10 @@ pub enum Place {
     Rerender(String),
 }
 
-/// Whether the engine generates `texture()` lookups: it reads `RELIT_GPU_TEXTURES=1` (experimental, off by
-/// default) once, and so does the server.
+/// Whether the engine generates `texture()` lookups (`RELIT_GPU_TEXTURES=0` turns them off), read once.
 fn texture_lookups() -> bool {
     static ON: OnceLock<bool> = OnceLock::new();
-    *ON.get_or_init(|| std::env::var_os("RELIT_GPU_TEXTURES").is_some_and(|v| v == "1"))
+    *ON.get_or_init(wgsl::Options::texture_lookups_from_env)
 }
 
 fn has_errors(typed: &TypedShader) -> bool {

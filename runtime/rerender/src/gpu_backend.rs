@@ -433,11 +433,7 @@ impl Engine {
         let instance = m.instance.as_ref().expect("and an instance");
         let fallback = |reasons: Vec<String>| Fallback { material, shader: SmolStr::new(program.name()), reasons };
         let lights: Vec<&hir::TypedShader> = m.lights.iter().map(|&l| &*self.lights[l].shader.program.typed).collect();
-        // Experimental, off by default (see the README): `texture()` lookups on the GPU.
-        let mut options = Options {
-            texture_lookups: std::env::var_os("RELIT_GPU_TEXTURES").is_some_and(|v| v == "1"),
-            ..Options::default()
-        };
+        let mut options = Options { texture_lookups: Options::texture_lookups_from_env(), ..Options::default() };
         for (r, name, value) in &strings.strings {
             options = options.with_string(*r, name, value);
         }

@@ -1,8 +1,8 @@
 //! The GPU path of the engine (`Engine::render_gpu`) on the corpus scenes, with the real specializer standing in
 //! for `relit precompute`: every standard and hard-case scene × random light edits (moves included), the GPU
 //! preview against the host renderer's full render of the edited scene and against the CPU preview, both
-//! ≤ 1e-5 (relative above 1), no NaN/Inf where the reference has none. The production scene reports which
-//! materials the WGSL back end refuses and why (they render on the CPU, and the image must still be right).
+//! ≤ 1e-5 (relative above 1), no NaN/Inf where the reference has none. The production scene runs every material
+//! on the GPU, its gel-slide texture lookups included.
 //! Constant strings and `printf` in a light run on the GPU; a string only known at run time is refused.
 //! Contribution caching on the GPU: a sequence of single-light edits dispatches the edited light alone per
 //! material and still equals the CPU preview, the full render and the all-lights dispatch.
@@ -99,8 +99,10 @@ fn gpu_previews_equal_full_renders_and_the_cpu() {
     assert!(on_gpu * 4 >= scenes * 3, "only {on_gpu} of {scenes} scenes ran on the GPU");
 }
 
+/// Every production material runs on the GPU, the key light's gel slide (`texture()` with screen differences
+/// from the neighbouring pixels) included; `RELIT_GPU_TEXTURES=0` would send them to the CPU.
 #[test]
-fn production_scene_reports_its_fallbacks() {
+fn production_scene_runs_on_the_gpu() {
     let Some(ctx) = context() else { return };
     let r = verify("production", "production_small", 1, &ctx).unwrap_or_else(|e| panic!("{e}"));
     println!(
@@ -112,9 +114,11 @@ fn production_scene_reports_its_fallbacks() {
         r.frame_ms_median(),
         r.reference_ms_median()
     );
-    for f in &r.gpu_fallbacks {
-        println!("{f}");
-        assert!(!f.reasons.is_empty());
+    let fallbacks: Vec<String> = r.gpu_fallbacks.iter().map(|f| f.to_string()).collect();
+    if wgsl::Options::texture_lookups_from_env() {
+        assert!(fallbacks.is_empty(), "materials fell back to the CPU:\n{}", fallbacks.join("\n"));
+    } else {
+        println!("RELIT_GPU_TEXTURES=0: {} material(s) on the CPU", fallbacks.len());
     }
     assert!(r.gpu_max_abs_error() <= 1e-5 && r.gpu_vs_cpu().0 <= 1e-5, "{:?}", r.reports);
 }

@@ -61,8 +61,7 @@ impl Emitter<'_, '_> {
             }
             self.unsupported(
                 At::Expr(e),
-                "`texture` cannot run on the GPU: texture lookups are not in the GPU path yet (experimental: \
-                 `wgsl::Options::texture_lookups`)",
+                "`texture` cannot run on the GPU: texture lookups are turned off (`RELIT_GPU_TEXTURES=0`)",
             );
             return zero(self.ty(e));
         }
