@@ -193,11 +193,14 @@ fn specialized_shaders_rerender_what_the_full_shader_renders() {
 }
 
 /// Snapshots of what a compiler developer reads: for every corpus surface the specializer takes, the slot layout,
-/// the precompute shader and the re-render shader (`INSTA_UPDATE=always cargo test --test specialize_exec` after
-/// reading the diff).
+/// the precompute shader and the re-render shader, and (`…__wgsl`) the WGSL module of the re-render shader lit by
+/// a point light and an ambient light as the GPU runs it, or the back end's refusals with their reasons
+/// (`INSTA_UPDATE=always cargo test --test specialize_exec` after reading the diff).
 #[test]
 fn snapshots_of_every_specialized_corpus_surface() {
     let corpus = Corpus::load();
+    let lights: Vec<&hir::TypedShader> =
+        ["pointlight", "ambientlight"].iter().map(|n| &*corpus.find(n).expect("standard light").typed).collect();
     let mut count = 0;
     for shader in &corpus.shaders {
         if shader.kind != ShaderKind::Surface || shader.unusable.is_some() {
@@ -221,8 +224,26 @@ fn snapshots_of_every_specialized_corpus_surface() {
         );
         let stem = shader.path.trim_start_matches("corpus/shaders/").trim_end_matches(".sl").replace('/', "__");
         let name = if stem.ends_with(&shader.name) { stem } else { format!("{stem}__{}", shader.name) };
-        insta::assert_snapshot!(name, text);
+        insta::assert_snapshot!(name.clone(), text);
+        let rerender = corpus::check_text(&spec.rerender_name, &spec.rerender)
+            .unwrap_or_else(|e| panic!("{name}: the re-render shader does not check: {e:?}"));
+        insta::assert_snapshot!(format!("{name}__wgsl"), wgsl_text(&rerender, &lights));
         count += 1;
     }
     assert!(count >= MIN_SPECIALIZED, "{count} snapshots");
+}
+
+/// The shader part of the WGSL module for `shader` lit by `lights` (the prelude is the same in every module), or
+/// the back end's refusals, one per line.
+fn wgsl_text(shader: &hir::TypedShader, lights: &[&hir::TypedShader]) -> String {
+    match wgsl::generate(shader, lights, &wgsl::Options::default()) {
+        Ok(module) => {
+            let prelude = wgsl::prelude();
+            module.source.strip_prefix(prelude.as_str()).expect("modules start with the prelude").to_string()
+        }
+        Err(items) => {
+            let lines: Vec<String> = items.iter().map(|u| format!("refused: {}", u.reason)).collect();
+            format!("// not on the GPU:\n{}\n", lines.join("\n"))
+        }
+    }
 }

@@ -1,5 +1,6 @@
 //! Every corpus surface shader with the standard lights: either a module naga validates, or only `Unsupported`
-//! items that say why; and snapshots of the WGSL of the standard shaders.
+//! items that say why; snapshots of the WGSL of the standard shaders and of every corpus light. (The WGSL of every
+//! specialized surface's re-render shader is snapshotted beside its precompute shader: `tests/specialize_exec.rs`.)
 
 mod common;
 
@@ -95,4 +96,31 @@ fn the_light_mask_guards_every_light() {
     }
     let alone = generate(&matte.typed, &[], &Options::default()).expect("matte without lights");
     assert!(alone.layout.light_mask().is_none() && !alone.source.contains("rsl_light_on"));
+}
+
+/// Snapshots of every corpus light shader's WGSL, lighting `matte` with its parameters' defaults (the module's
+/// shader part: the light's variables and run function, the light loop, the surface), or the back end's
+/// refusals with their reasons.
+#[test]
+fn every_corpus_light_snapshot() {
+    let corpus = Corpus::load();
+    let matte = corpus.find("matte").expect("matte");
+    let mut count = 0;
+    for light in corpus.shaders.iter().filter(|s| s.kind == hir::ShaderKind::Light && s.unusable.is_none()) {
+        let text = match generate(&matte.typed, &[&*light.typed], &Options::default()) {
+            Ok(module) => {
+                let start = module.source.find("// ---- shader variables").expect("shader part");
+                module.source[start..].to_string()
+            }
+            Err(items) => {
+                let lines: Vec<String> = items.iter().map(|u| format!("refused: {}", u.reason)).collect();
+                format!("// not on the GPU:\n{}\n", lines.join("\n"))
+            }
+        };
+        let stem = light.path.trim_start_matches("corpus/shaders/").trim_end_matches(".sl").replace('/', "__");
+        let name = if stem.ends_with(&light.name) { stem } else { format!("{stem}__{}", light.name) };
+        insta::assert_snapshot!(format!("light__{name}"), text);
+        count += 1;
+    }
+    assert!(count >= 10, "only {count} corpus lights");
 }
