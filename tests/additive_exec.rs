@@ -1,4 +1,5 @@
-//! Light caching by contribution is exact for the corpus surfaces `specialize::light_additivity` proves additive,
+//! Light caching by contribution is exact for the corpus surfaces `specialize::light_additivity_with` proves
+//! additive for the test's lights (which read no surface parameter with `surface()`),
 //! by execution: each such surface — and its re-render program, run from the slots its precompute wrote, which is
 //! what the re-render engine analyses — rendered with all the lights gives what its render with no lights plus,
 //! for every light, its render with that light alone minus the unlit one gives (`Ci` and `Oi`, to 1e-4, relative
@@ -23,7 +24,7 @@ use corpus::Corpus;
 use hir::{ShaderKind, TypedShader};
 use interp::{Globals, Instance, Program, ShadeCall, Value};
 use scene::{Batch, LightPrograms, TestEnv, triples};
-use specialize::{Additivity, SlotSource};
+use specialize::{Additivity, SlotSource, SurfaceReads};
 
 /// Largest error of `all` against `none + Σ (single − none)`, relative above 1.
 const TOLERANCE: f32 = 1e-4;
@@ -141,6 +142,13 @@ fn additive_surfaces_render_the_sum_of_their_single_light_contributions() {
     let mut disagreements: Vec<String> = Vec::new();
     let mut failures: Vec<String> = Vec::new();
     let mut skipped: Vec<String> = Vec::new();
+    // What the test's lights read of the surfaces with `surface()`, as the engine asks of a scene's lights.
+    let reads = SurfaceReads::of_lights(
+        [&programs.ambient, &programs.point, &programs.distant, &programs.spot]
+            .into_iter()
+            .chain(&programs.studio)
+            .map(|p| &*p.typed),
+    );
     for (k, shader) in corpus.shaders.iter().enumerate() {
         if shader.kind != ShaderKind::Surface || shader.unusable.is_some() {
             continue;
@@ -150,7 +158,7 @@ fn additive_surfaces_render_the_sum_of_their_single_light_contributions() {
         let light_sets = [scene::lights(&programs, &batch, seed, 0), scene::lights(&programs, &batch, seed, 1)];
         let original = Instance::new(shader.program.clone(), batch.surface_to_current);
         let shade = |lights: &[Instance]| run(&original, &batch.globals, &batch, lights).map(|(o, _)| o);
-        let verdict = specialize::light_additivity(&shader.typed);
+        let verdict = specialize::light_additivity_with(&shader.typed, &reads);
         let mut errors = Vec::new();
         for lights in &light_sets {
             match additivity_error(&shade, lights) {
@@ -192,7 +200,7 @@ fn additive_surfaces_render_the_sum_of_their_single_light_contributions() {
                 continue;
             }
         };
-        let re_verdict = specialize::light_additivity(&re.typed);
+        let re_verdict = specialize::light_additivity_with(&re.typed, &reads);
         if reason(&verdict).is_some() != reason(&re_verdict).is_some() {
             disagreements.push(format!(
                 "{}: the surface is {}, its re-render program {}",

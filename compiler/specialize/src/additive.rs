@@ -24,10 +24,12 @@
 //!   weight (or free ends), `?:` and `if` on free conditions. Any other operation on an affine value is broken,
 //!   and so is anything computed or assigned under a condition that is not free (after a `break`, `continue` or
 //!   `return` under such a condition too).
-//! - A `for` or `while` loop outside light loops may not use light values at all (conservative); inside an
-//!   `illuminance` body it is analysed to a fixed point. `gather` (ray tracing) is refused.
-//! - The lights see the surface's `P`, `N`, `E` and parameters (`surface()`): all must be free wherever the
-//!   lights run.
+//! - A `for` or `while` loop is analysed to a fixed point over these values (each round joins the values at its
+//!   head), light loops and light sums inside it included: its condition must be free, and what it carries from
+//!   one round to the next stays affine only through the operations above (`c = 0.5 * c + diffuse(Nf)` does,
+//!   `c *= c` does not). `gather` (ray tracing) is refused.
+//! - The lights see the surface's `P`, `N`, `E` and the parameters they may read with `surface()` (every
+//!   parameter unless the scene's lights are known: [`SurfaceReads`]): all must be free wherever the lights run.
 //!
 //! The verdict is additive iff the final `Ci` and `Oi` are free or affine on every path.
 
@@ -37,7 +39,9 @@ mod scan;
 mod stmts;
 mod value;
 
-use hir::{ExprId, StmtId, TypedShader};
+use hir::{Callee, Expr, ExprId, Literal, StmtId, TypedShader};
+use rustc_hash::FxHashSet;
+use smol_str::SmolStr;
 
 /// Whether a surface's outputs `Ci` and `Oi` are affine in its per-light terms.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -50,9 +54,52 @@ pub enum Additivity {
     NotAdditive { reason: String, expr: Option<ExprId>, stmt: Option<StmtId> },
 }
 
-/// Proves (or refutes, conservatively) that light caching by contribution is exact for `shader`.
+/// Which surface parameters the lights may read with `surface("name", v)`.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum SurfaceReads {
+    /// Any of them (the lights are not known, or one names the parameter with a string computed at run time).
+    Any,
+    /// Only these.
+    Names(FxHashSet<SmolStr>),
+}
+
+impl SurfaceReads {
+    /// What the lights `lights` may read: the names of their `surface()` calls, anywhere in their bodies and
+    /// functions; `Any` when one is not a string literal.
+    pub fn of_lights<'a>(lights: impl IntoIterator<Item = &'a TypedShader>) -> SurfaceReads {
+        let mut names = FxHashSet::default();
+        for light in lights {
+            let body = &light.body;
+            for (_, e) in body.exprs.iter() {
+                let Expr::Call { callee: Callee::Builtin { name: "surface", .. }, args } = e else { continue };
+                match args.first().map(|&a| &body.exprs[a]) {
+                    Some(Expr::Literal(Literal::String(s))) => {
+                        names.insert(s.clone());
+                    }
+                    _ => return SurfaceReads::Any,
+                }
+            }
+        }
+        SurfaceReads::Names(names)
+    }
+
+    pub fn may_read(&self, name: &str) -> bool {
+        match self {
+            SurfaceReads::Any => true,
+            SurfaceReads::Names(names) => names.contains(name),
+        }
+    }
+}
+
+/// Proves (or refutes, conservatively) that light caching by contribution is exact for `shader`, whatever its
+/// lights read of it.
 pub fn light_additivity(shader: &TypedShader) -> Additivity {
-    let broken = match machine::Machine::new(&shader.body).outputs() {
+    light_additivity_with(shader, &SurfaceReads::Any)
+}
+
+/// The proof for `shader` lit by lights that read only `reads` of its parameters with `surface()`.
+pub fn light_additivity_with(shader: &TypedShader, reads: &SurfaceReads) -> Additivity {
+    let broken = match machine::Machine::new(&shader.body, reads).outputs() {
         Ok(outputs) => {
             outputs.into_iter().find_map(|(name, value)| value.broken().map(|b| (name, b))).map(|(name, b)| {
                 value::Broken { reason: format!("`{name}` is not a sum of per-light terms: {}", b.reason), ..b }

@@ -19,7 +19,7 @@ pub mod print;
 use hir::{Callee, Expr, ShaderKind, Stmt, TypedShader};
 use smol_str::SmolStr;
 
-pub use additive::{Additivity, light_additivity};
+pub use additive::{Additivity, SurfaceReads, light_additivity, light_additivity_with};
 pub use plan::{Slot, SlotSource};
 
 /// A specialized surface shader.

@@ -4,7 +4,7 @@
 
 use std::fmt::Write as _;
 
-use specialize::{Additivity, light_additivity};
+use specialize::{Additivity, SurfaceReads, light_additivity, light_additivity_with};
 
 /// The verdict on the one shader of `src`, and the source text of the place a refusal points at.
 fn verdict(src: &str) -> (Additivity, Option<String>) {
@@ -23,6 +23,15 @@ fn verdict(src: &str) -> (Additivity, Option<String>) {
     };
     let place = place.map(|r| src[r].split_whitespace().collect::<Vec<_>>().join(" "));
     (verdict, place)
+}
+
+/// The checked shader of `src` (no errors).
+fn typed(src: &str) -> hir::TypedShader {
+    let parse = syntax::parse_file(src);
+    assert!(parse.errors().is_empty(), "syntax errors: {:?}", parse.errors());
+    let typed = hir::check_shader(&hir::lower_shader(&parse.tree(), 0));
+    assert!(!typed.diagnostics.iter().any(|d| d.severity == syntax::Severity::Error), "{:?}", typed.diagnostics);
+    typed
 }
 
 fn additive(src: &str) {
@@ -159,13 +168,14 @@ fn constructs_that_break_additivity_are_refused_with_their_reason() {
             &["comparison `>`", "light sum"],
         ),
         (
-            "a regular loop around a light loop",
-            surface(
-                "float i; color c = 0;\n\
-                 for (i = 0; i < 2; i += 1) { illuminance(P, Nf, PI / 2) { c += Cl; } }\n\
-                 Ci = c;",
-            ),
-            &["`for` loop", "`illuminance` loop"],
+            "a loop that runs while a light sum is small",
+            surface("color c = 0; while (comp(c, 0) < 1) c += diffuse(Nf); Ci = c;"),
+            &["comparison `<`", "light sum"],
+        ),
+        (
+            "a light sum squared by a loop",
+            surface("float i; color c = diffuse(Nf); for (i = 0; i < 2; i += 1) c *= c; Ci = c;"),
+            &["product", "two light sums"],
         ),
         (
             "an accumulator read inside its loop",
@@ -176,11 +186,6 @@ fn constructs_that_break_additivity_are_refused_with_their_reason() {
             "a light sum read inside a light loop",
             surface("color d = diffuse(Nf), c = 0; illuminance(P, Nf, PI / 2) { c += Cl * d; } Ci = c;"),
             &["light sum `d`", "illuminance"],
-        ),
-        (
-            "a light sum used by a regular loop",
-            surface("float i; color c = diffuse(Nf); for (i = 0; i < 2; i += 1) c *= 0.5; Ci = c;"),
-            &["`for` loop", "light sum `c`"],
         ),
         (
             "a nested light sum",
@@ -231,4 +236,39 @@ fn constructs_that_break_additivity_are_refused_with_their_reason() {
         let _ = writeln!(listing, "{name}\n  reason: {reason}\n  at: {place}");
     }
     insta::assert_snapshot!(listing);
+}
+
+/// Loops over light values are interpreted to a fixed point: a layered surface that sums its layers' lighting,
+/// a light sum scaled round after round, and a loop that adds a light sum each round.
+#[test]
+fn loops_around_light_sums_are_additive() {
+    additive(&surface(
+        "float i; color c = 0;\n\
+         for (i = 0; i < 2; i += 1) { illuminance(P, Nf, PI / 2) { c += Cl * (i + 1); } }\n\
+         Ci = c;",
+    ));
+    additive(&surface("float i; color c = diffuse(Nf); for (i = 0; i < 2; i += 1) c *= 0.5; Ci = c;"));
+    additive(&surface(
+        "float i; color c = 0; for (i = 0; i < 3; i += 1) c = 0.5 * c + Kd * diffuse(Nf) + ambient(); Ci = c;",
+    ));
+}
+
+/// A parameter holding a light sum is harmless when no light of the scene reads it with `surface()`:
+/// `SurfaceReads::of_lights` lists what the lights read, and the proof checks only those.
+#[test]
+fn parameters_the_lights_do_not_read_may_hold_light_sums() {
+    let shader = typed("surface s(output varying color aov = 0) { aov = diffuse(N); Ci = ambient(); }\n");
+    let reader = typed(
+        "light l(float intensity = 1) { float k = 0; surface(\"aov\", k); illuminate(point \"shader\" (0, 0, 0)) { Cl = k; } }\n",
+    );
+    let other =
+        typed("light l(float intensity = 1) { float k = 0; surface(\"Kd\", k); solar() { Cl = intensity * k; } }\n");
+    let computed = typed("light l(string which = \"aov\") { float k = 0; surface(which, k); solar() { Cl = k; } }\n");
+    assert!(matches!(light_additivity(&shader), Additivity::NotAdditive { .. }));
+    let none = SurfaceReads::of_lights([&other]);
+    assert_eq!(none, SurfaceReads::Names(["Kd".into()].into_iter().collect()));
+    assert_eq!(light_additivity_with(&shader, &none), Additivity::Additive);
+    let reads_aov = SurfaceReads::of_lights([&other, &reader]);
+    assert!(matches!(light_additivity_with(&shader, &reads_aov), Additivity::NotAdditive { .. }));
+    assert_eq!(SurfaceReads::of_lights([&computed]), SurfaceReads::Any);
 }

@@ -127,8 +127,9 @@ impl TextCompiler {
         Ok(Arc::new(program))
     }
 
-    /// Whether the program compiled from `virtual_path` is a proven sum of per-light terms.
-    pub fn additivity(&self, virtual_path: &Path) -> specialize::Additivity {
+    /// Whether the program compiled from `virtual_path` is a proven sum of per-light terms, lit by lights that
+    /// read `reads` of its parameters with `surface()`.
+    pub fn additivity(&self, virtual_path: &Path, reads: &specialize::SurfaceReads) -> specialize::Additivity {
         let Some((_, file, index)) = self.compiled.iter().rev().find(|(p, _, _)| p == virtual_path) else {
             return specialize::Additivity::NotAdditive {
                 reason: "the program was not compiled".to_string(),
@@ -137,7 +138,7 @@ impl TextCompiler {
             };
         };
         let loc = db::shaders(&self.db, *file)[*index];
-        specialize::light_additivity(db::check_shader(&self.db, loc))
+        specialize::light_additivity_with(db::check_shader(&self.db, loc), reads)
     }
 
     /// Where `at` of the program compiled from `virtual_path` is in its text.

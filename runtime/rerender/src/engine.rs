@@ -253,7 +253,9 @@ impl Engine {
                 Some(s) => bind_known(&program, s, &w2c)?,
                 None => Instance::new(program.clone(), shadeops::matrix::IDENTITY),
             };
-            let additivity = compiler.additivity(&virtual_path);
+            let reads =
+                specialize::SurfaceReads::of_lights(light_ids.iter().map(|&l| &*lights[l].shader.program.typed));
+            let additivity = compiler.additivity(&virtual_path, &reads);
             materials.push(MaterialRt {
                 program: Some(program),
                 instance: Some(instance.clone()),

@@ -132,13 +132,6 @@ impl Machine<'_> {
                 ),
             ));
         }
-        if let Some(&s) = self.plain_loops.last() {
-            let keyword = if matches!(self.body.stmts[s], hir::Stmt::While { .. }) { "while" } else { "for" };
-            return Err(Broken::at_stmt(
-                s,
-                format!("a `{keyword}` loop uses the light sum `{name}` (loops over light values are not analysed)"),
-            ));
-        }
         Ok(value)
     }
 

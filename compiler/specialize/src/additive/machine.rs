@@ -8,6 +8,7 @@ use hir::{Body, Expr, ExprId, FunctionId, StmtId, VarId, VarKind};
 use rustc_hash::FxHashMap;
 use smol_str::SmolStr;
 
+use super::SurfaceReads;
 use super::scan::{Scan, Update};
 use super::value::{Broken, Value, join_envs};
 
@@ -65,14 +66,14 @@ pub(super) struct Machine<'a> {
     pub light: Option<LightFrame>,
     /// The user functions being called, innermost last.
     pub active: Vec<FunctionId>,
-    /// The `for`/`while` loops outside light loops being interpreted, innermost last.
-    pub plain_loops: Vec<StmtId>,
+    /// The parameters the lights may read with `surface()`.
+    pub reads: &'a SurfaceReads,
     /// `L`, `Cl`, `Ol`: each light loop sets them for each light.
     pub light_vars: Vec<VarId>,
 }
 
 impl<'a> Machine<'a> {
-    pub fn new(body: &'a Body) -> Machine<'a> {
+    pub fn new(body: &'a Body, reads: &'a SurfaceReads) -> Machine<'a> {
         let light_vars = ["L", "Cl", "Ol"].iter().filter_map(|n| global(body, n)).collect();
         Machine {
             body,
@@ -82,7 +83,7 @@ impl<'a> Machine<'a> {
             frame: FunctionFrame::default(),
             light: None,
             active: Vec::new(),
-            plain_loops: Vec::new(),
+            reads,
             light_vars,
         }
     }
@@ -160,7 +161,7 @@ impl<'a> Machine<'a> {
                 )?;
             }
         }
-        for p in &self.body.shader.params {
+        for p in self.body.shader.params.iter().filter(|p| self.reads.may_read(self.name(p.var))) {
             let what = format!(
                 "the parameter `{}`, which a light of {construct} may read with `surface()`,",
                 self.name(p.var)

@@ -34,12 +34,11 @@ pub(super) struct LightLoopScan {
 pub(super) struct Scan<'a> {
     body: &'a Body,
     writes: FxHashMap<FunctionId, Rc<FxHashSet<VarId>>>,
-    lights: FxHashMap<FunctionId, Option<String>>,
 }
 
 impl<'a> Scan<'a> {
     pub fn new(body: &'a Body) -> Scan<'a> {
-        Scan { body, writes: FxHashMap::default(), lights: FxHashMap::default() }
+        Scan { body, writes: FxHashMap::default() }
     }
 
     /// Every variable `s` may write: declarations, assignments, `++`, output arguments, and whatever the functions
@@ -68,42 +67,6 @@ impl<'a> Scan<'a> {
         let all = Rc::new(all);
         self.writes.insert(f, all.clone());
         all
-    }
-
-    /// What in `s` visits the lights (an `illuminance` loop, `diffuse()`, … or a function that does), if anything.
-    pub fn lights_in(&mut self, s: StmtId) -> Option<String> {
-        let body = self.body;
-        let mut found = None;
-        let mut calls = Vec::new();
-        for_each_part(body, s, &mut |part| match part {
-            Part::Stmt(st) => {
-                if found.is_none()
-                    && let Stmt::LightLoop { kind, .. } = body.stmts[st]
-                {
-                    found = Some(format!("an `{}` loop", kind.name()));
-                }
-            }
-            Part::Expr(e) => {
-                if found.is_none() {
-                    found = light_sum_in(body, e, &mut calls);
-                }
-            }
-        });
-        if found.is_some() {
-            return found;
-        }
-        calls.into_iter().find_map(|f| self.function_lights(f))
-    }
-
-    fn function_lights(&mut self, f: FunctionId) -> Option<String> {
-        if let Some(l) = self.lights.get(&f) {
-            return l.clone();
-        }
-        self.lights.insert(f, None);
-        let function = &self.body.functions[f];
-        let found = self.lights_in(function.body).map(|what| format!("`{}` ({what} in it)", function.name));
-        self.lights.insert(f, found.clone());
-        found
     }
 
     /// The accumulators of the `illuminance` body `s` and the other variables it writes. `reset` are the variables
@@ -165,20 +128,6 @@ impl<'a> Scan<'a> {
         carried.sort_by_key(|(v, _)| u32::from(v.into_raw()));
         LightLoopScan { accumulators, updates, carried }
     }
-}
-
-/// The first light-visiting built-in call in `e` (as "`diffuse()`"); collects the user functions it calls.
-fn light_sum_in(body: &Body, e: ExprId, calls: &mut Vec<FunctionId>) -> Option<String> {
-    match &body.exprs[e] {
-        Expr::Call { callee: Callee::Builtin { name, .. }, .. }
-            if hir::builtins::lookup(name).is_some_and(|b| b.effects.reads_lights) =>
-        {
-            return Some(format!("`{name}()`"));
-        }
-        Expr::Call { callee: Callee::User(f), .. } => calls.push(*f),
-        _ => {}
-    }
-    body.children(e).into_iter().find_map(|c| light_sum_in(body, c, calls))
 }
 
 /// `e` without the implicit casts the checker wrapped it in.

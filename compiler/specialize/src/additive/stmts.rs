@@ -101,28 +101,15 @@ impl Machine<'_> {
         Ok(())
     }
 
-    /// A `for` or `while` loop: refused outside light loops when it visits the lights or uses a light sum;
-    /// otherwise interpreted until the values at its head settle.
+    /// A `for` or `while` loop: interpreted until the values at its head settle (light loops and light sums in
+    /// it included; its condition must be free).
     fn plain_loop(&mut self, s: StmtId, cond: Option<ExprId>, step: Option<ExprId>, b: StmtId) -> Outcome<()> {
         let keyword = if matches!(self.body.stmts[s], Stmt::While { .. }) { "while" } else { "for" };
-        let outside = self.light.is_none();
-        if outside && let Some(what) = self.scan.lights_in(s) {
-            return Err(Broken::at_stmt(
-                s,
-                format!("a `{keyword}` loop around {what} (loops over light values are not analysed)"),
-            ));
-        }
-        if outside {
-            self.plain_loops.push(s);
-        }
         self.frame.loops.push(LoopFrame::new(false));
         let saved = self.ctl.clone();
         let result = self.loop_rounds(s, keyword, cond, step, b, &saved);
         self.ctl = saved;
         self.frame.loops.pop();
-        if outside {
-            self.plain_loops.pop();
-        }
         result
     }
 
