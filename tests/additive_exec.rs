@@ -118,7 +118,7 @@ fn rerender(typed: &TypedShader, batch: &Batch, lights: &[Instance]) -> Result<O
         let value = value.ok_or_else(|| format!("slot {} was not written", slot.name()))?;
         match &slot.source {
             SlotSource::Global(g) => start.set(g, value),
-            SlotSource::Expr { .. } => instance.set_param(&slot.name(), value),
+            SlotSource::Expr { .. } | SlotSource::Space { .. } => instance.set_param(&slot.name(), value),
         }
     }
     Ok(Some(Rerender { typed: re_typed, instance, start }))

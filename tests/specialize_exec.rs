@@ -162,7 +162,7 @@ fn specialized_shaders_rerender_what_the_full_shader_renders() {
             };
             match &slot.source {
                 SlotSource::Global(g) => g_re.set(g, value),
-                SlotSource::Expr { .. } => re_inst.set_param(&slot.name(), value),
+                SlotSource::Expr { .. } | SlotSource::Space { .. } => re_inst.set_param(&slot.name(), value),
             }
         }
         if let Err(e) = run(&re_inst, &mut g_re, &batch, &lights1) {
@@ -214,6 +214,7 @@ fn snapshots_of_every_specialized_corpus_surface() {
             .map(|s| match &s.source {
                 SlotSource::Global(g) => format!("{}: {} = {g} on entry", s.name(), s.ty),
                 SlotSource::Expr { .. } => format!("{}: {}", s.name(), s.ty),
+                SlotSource::Space { matrix, .. } => format!("{}: {} = {matrix} on entry", s.name(), s.ty),
             })
             .collect();
         let text = format!(

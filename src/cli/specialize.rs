@@ -101,6 +101,7 @@ pub fn run(options: SpecializeOptions) -> i32 {
                         let source = match &s.source {
                             specialize::SlotSource::Global(g) => json!({"global": g.as_str()}),
                             specialize::SlotSource::Expr { .. } => json!({"expression": true}),
+                            specialize::SlotSource::Space { matrix, .. } => json!({"space_matrix": matrix}),
                         };
                         json!({"slot": s.index, "name": s.name(), "type": s.ty.base.name(), "components": s.components(), "source": source})
                     })

@@ -1,6 +1,6 @@
 //! The two shaders of a plan as RSL text: the **precompute** shader (the original, with every slot written where
 //! its value is computed — `(__cache_3 = expr)` — or just before the region it is read in, and the global slots
-//! written on entry) and the **re-render** shader (the kept code only, reading the slots). Functions are printed
+//! and the coordinate-system matrices (`spaces.rs`) written on entry) and the **re-render** shader (the kept code only, reading the slots). Functions are printed
 //! once per call path (`name__7`), with the slots of their calls as extra formals passed down by name.
 
 use std::fmt::Write as _;
@@ -33,15 +33,21 @@ pub fn emit(body: &Body, info: &InferenceResult, plan: &Plan, side: Side, name: 
     let extra: Vec<String> = plan
         .slots
         .iter()
-        .filter(|s| side == Side::Precompute || matches!(s.source, SlotSource::Expr { .. }))
+        .filter(|s| side == Side::Precompute || !matches!(s.source, SlotSource::Global(_)))
         .map(|s| slot_param(s, side))
         .collect();
     let head = printer.shader_head(name, &extra, &mut rw);
     let _ = writeln!(out, "{head}\n{{");
     if side == Side::Precompute {
         for s in &plan.slots {
-            if let SlotSource::Global(g) = &s.source {
-                let _ = writeln!(out, "    {} = {g};", s.name());
+            match &s.source {
+                SlotSource::Global(g) => {
+                    let _ = writeln!(out, "    {} = {g};", s.name());
+                }
+                SlotSource::Space { matrix, .. } => {
+                    let _ = writeln!(out, "    {} = {matrix};", s.name());
+                }
+                SlotSource::Expr { .. } => {}
             }
         }
     }
@@ -108,7 +114,7 @@ fn subtree_slots(plan: &Plan, p: PathId) -> Vec<usize> {
     }
     plan.slots
         .iter()
-        .filter(|s| matches!(s.source, SlotSource::Expr { path, .. } if inside[path]))
+        .filter(|s| matches!(s.source, SlotSource::Expr { path, .. } | SlotSource::Space { path, .. } if inside[path]))
         .map(|s| s.index)
         .collect()
 }
@@ -123,6 +129,12 @@ struct Emit<'a> {
 
 impl Rewrite for Emit<'_> {
     fn expr(&mut self, p: &mut Printer<'_>, e: ExprId) -> Option<String> {
+        if self.side == Side::Rerender
+            && let Some((slot, space)) = self.plan.plans[self.path].spaces.get(&e)
+        {
+            let name = self.plan.slots[*slot].name();
+            return Some(space.rerender_text(&name, |o| p.expr(o, self)));
+        }
         let slot = *self.plan.plans[self.path].cache.get(&e)?;
         let name = self.plan.slots[slot].name();
         Some(match self.side {

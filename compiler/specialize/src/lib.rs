@@ -15,6 +15,7 @@ mod emit;
 pub mod paths;
 pub mod plan;
 pub mod print;
+mod spaces;
 
 use hir::{Callee, Expr, ShaderKind, Stmt, TypedShader};
 use smol_str::SmolStr;

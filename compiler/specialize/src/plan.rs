@@ -33,8 +33,17 @@ pub struct Slot {
 
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub enum SlotSource {
-    Expr { path: PathId, expr: ExprId },
+    Expr {
+        path: PathId,
+        expr: ExprId,
+    },
     Global(SmolStr),
+    /// A coordinate-system matrix (RSL text of literals and parameters) the precompute writes on entry, for a
+    /// transform of path `path` that goes through it in the re-render (`spaces.rs`).
+    Space {
+        path: PathId,
+        matrix: String,
+    },
 }
 
 impl Slot {
@@ -60,6 +69,8 @@ pub struct PathPlan {
     pub cache: FxHashMap<ExprId, usize>,
     /// Slots the precompute writes right before a region statement, and the expression each holds.
     pub hoist: FxHashMap<StmtId, Vec<(usize, ExprId)>>,
+    /// Transforms and space casts the re-render does through a matrix slot (`spaces.rs`).
+    pub spaces: FxHashMap<ExprId, (usize, crate::spaces::SpaceUse)>,
     /// The path is part of the re-render program.
     pub used: bool,
     /// Recompute everything (called from inside a dynamic region).
@@ -466,6 +477,13 @@ impl Builder<'_> {
                     self.keep_var(p, v);
                 }
             }
+            _ if let Some(space) = crate::spaces::space_use(body, self.info, e) => {
+                let slot = self.space_slot(p, &space.matrix);
+                for &o in &space.operands {
+                    self.value(p, o, env);
+                }
+                self.plans[p].spaces.insert(e, (slot, space));
+            }
             Expr::Call { callee, args } => {
                 for (i, &a) in args.iter().enumerate() {
                     if is_output_arg(body, callee, i) {
@@ -497,6 +515,24 @@ impl Builder<'_> {
                 }
             }
         }
+    }
+
+    /// The slot of path `p` holding `matrix` (one per path and matrix).
+    fn space_slot(&mut self, p: PathId, matrix: &str) -> usize {
+        let found = self
+            .slots
+            .iter()
+            .find(|s| matches!(&s.source, SlotSource::Space { path, matrix: m } if *path == p && m == matrix));
+        if let Some(s) = found {
+            return s.index;
+        }
+        let index = self.slots.len();
+        self.slots.push(Slot {
+            index,
+            ty: Type::scalar(BaseType::Matrix),
+            source: SlotSource::Space { path: p, matrix: matrix.to_string() },
+        });
+        index
     }
 
     /// A written place: its index expressions are values.

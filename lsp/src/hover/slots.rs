@@ -104,6 +104,8 @@ pub(crate) fn cache_layout(ctx: &FileCtx<'_>, loc: ShaderLoc<'_>) -> Result<Cach
                 layout.by_global.insert(name.clone(), at);
                 Some(name.clone())
             }
+            // A coordinate-system matrix: no expression of the shader to hover.
+            specialize::SlotSource::Space { .. } => None,
         };
         layout.slots.push(SlotPlace {
             index: slot.index,

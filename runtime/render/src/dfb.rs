@@ -173,7 +173,7 @@ fn rerender_json(r: &crate::precompute::Rerender) -> Json {
         .map(|s| {
             let global = match &s.source {
                 specialize::SlotSource::Global(g) => Some(g.as_str()),
-                specialize::SlotSource::Expr { .. } => None,
+                specialize::SlotSource::Expr { .. } | specialize::SlotSource::Space { .. } => None,
             };
             json!({"name": s.name(), "type": s.ty.base.name(), "components": s.components(), "global": global})
         })
@@ -183,7 +183,7 @@ fn rerender_json(r: &crate::precompute::Rerender) -> Json {
         .iter()
         .filter_map(|s| match &s.source {
             specialize::SlotSource::Global(g) => Some((g.to_string(), json!(s.name()))),
-            specialize::SlotSource::Expr { .. } => None,
+            specialize::SlotSource::Expr { .. } | specialize::SlotSource::Space { .. } => None,
         })
         .collect();
     json!({"shader": r.rerender_name, "source": r.source, "slots": slots, "globals": globals, "precompute": r.precompute})

@@ -302,12 +302,12 @@ fn shade_batch(
         })
         .collect();
     let slots = &prepared.cache.materials[material_index];
-    let cache_values: Vec<(usize, usize, Vec<[f32; 3]>)> = if prepared.collect_cache {
+    let cache_values: Vec<(usize, usize, Vec<f32>)> = if prepared.collect_cache {
         slots
             .iter()
             .map(|s| {
                 let v = params.iter().find(|(p, _)| *p == s.param).map(|(_, v)| v);
-                (s.channel, s.components, lanes_any(v, n))
+                (s.channel, s.components, lanes_flat(v, n, s.components))
             })
             .collect()
     } else {
@@ -316,7 +316,7 @@ fn shade_batch(
     for (i, m) in members.iter().enumerate() {
         let mut cache = if prepared.collect_cache { vec![0.0; prepared.cache.channels] } else { Vec::new() };
         for (channel, components, values) in &cache_values {
-            cache[*channel..channel + components].copy_from_slice(&values[i][..*components]);
+            cache[*channel..channel + components].copy_from_slice(&values[i * components..(i + 1) * components]);
         }
         out.push(PixelOut {
             x: m.0,
@@ -370,6 +370,18 @@ fn lanes3(v: Option<&Value>, n: usize) -> Vec<[f32; 3]> {
         Some(Value::Triple(l)) => l.to_varying(n),
         Some(Value::Float(l)) => l.to_varying(n).into_iter().map(|x| [x, x, x]).collect(),
         _ => vec![[0.0; 3]; n],
+    }
+}
+
+/// `components` floats per lane (1 float, 3 triple, 16 matrix), lane after lane; zeros for a missing value.
+fn lanes_flat(v: Option<&Value>, n: usize, components: usize) -> Vec<f32> {
+    match v {
+        Some(Value::Matrix(l)) if components == 16 => l.to_varying(n).into_iter().flatten().collect(),
+        Some(Value::Float(l)) if components == 1 => l.to_varying(n),
+        _ if components == 1 || components == 3 => {
+            lanes_any(v, n).into_iter().flat_map(|t| t[..components].to_vec()).collect()
+        }
+        _ => vec![0.0; n * components],
     }
 }
 

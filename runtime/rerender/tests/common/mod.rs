@@ -310,7 +310,7 @@ pub fn specializer_precompute(scene: &Path, include: &[PathBuf], out: &Path) -> 
             .iter()
             .filter_map(|s| match &s.source {
                 specialize::SlotSource::Global(g) => Some((g.to_string(), json!(s.name()))),
-                specialize::SlotSource::Expr { .. } => None,
+                specialize::SlotSource::Expr { .. } | specialize::SlotSource::Space { .. } => None,
             })
             .collect();
         m["rerender"] = json!({"source": spec.rerender, "shader": spec.rerender_name, "globals": globals});
