@@ -21,7 +21,7 @@ use render::shaders::{CompiledShader, ShaderLibrary};
 use crate::Error;
 use crate::cache::{BatchLights, FrameLights};
 use crate::compile::TextCompiler;
-use crate::contributions::{BatchContributions, Outputs};
+use crate::contributions::{BatchContributions, FrameLight, Outputs};
 use crate::edit::{Edit, EditError, handle_text};
 use crate::scene::SceneDesc;
 use crate::setup::{bind, bind_known, channel, check_program, lanes3, make_batch, uv_derivative_call};
@@ -103,6 +103,9 @@ pub(crate) struct LightRt {
     current: rib::ShaderInstance,
     pub(crate) instance: Instance,
     version: u64,
+    /// The instance and version as recorded (the reference beauty was rendered with these).
+    recorded_instance: Instance,
+    recorded_version: u64,
 }
 
 pub(crate) struct Batch {
@@ -223,8 +226,10 @@ impl Engine {
                 shader,
                 original: l.shader.clone(),
                 current: l.shader.clone(),
-                instance,
+                instance: instance.clone(),
                 version: next_version,
+                recorded_instance: instance,
+                recorded_version: next_version,
             });
             next_version += 1;
         }
@@ -467,7 +472,8 @@ impl Engine {
         }
     }
 
-    /// The lights as the recorded scene plus `edits` (a light whose binding changed gets a new cache version).
+    /// The lights as the recorded scene plus `edits` (a light whose binding changed gets a new cache version; one
+    /// back as recorded gets its recorded version again).
     pub(crate) fn apply_edits(&mut self, edits: &[Edit]) -> Result<(), Error> {
         self.validate(edits).map_err(|e| Error::new("bad-edit", e.to_string()))?;
         let w2c = self.scene.camera.world_to_camera();
@@ -476,14 +482,20 @@ impl Engine {
             for e in edits.iter().filter(|e| self.scene.light_index(&e.light) == Some(i)) {
                 e.apply(&mut shader, &self.lights[i].shader.program);
             }
-            if shader != self.lights[i].current {
-                let instance = bind(&self.lights[i].shader.program, &shader, &w2c)?;
-                let l = &mut self.lights[i];
-                l.instance = instance;
-                l.current = shader;
+            if shader == self.lights[i].current {
+                continue;
+            }
+            let l = &mut self.lights[i];
+            if shader == l.original {
+                // Back as recorded: the reference holds it again (no run for contribution caching).
+                l.instance = l.recorded_instance.clone();
+                l.version = l.recorded_version;
+            } else {
+                l.instance = bind(&l.shader.program, &shader, &w2c)?;
                 l.version = self.next_version;
                 self.next_version += 1;
             }
+            l.current = shader;
         }
         Ok(())
     }
@@ -501,6 +513,9 @@ impl Engine {
                 )
             })
             .collect();
+        let lights_rt = &self.lights;
+        let materials = &self.materials;
+        let (reference_ci, reference_oi) = (&self.reference_ci, &self.reference_oi);
         let env_parts = (&self.spaces, &self.attributes, &self.options, &self.maps);
         let clipping = self.scene.camera.clipping().map(|c| c as f32);
         let resolution = [self.width, self.height];
@@ -536,7 +551,24 @@ impl Engine {
                     interp::run(&batch.instance, &mut g, &call)?;
                     Ok(Outputs { ci: lanes3(g.get("Ci"), n), oi: lanes3(g.get("Oi"), n) })
                 };
-                if let Some(combined) = kept.frame(lights, versions, shade).map_err(|error| BatchError { error })? {
+                let frame_lights: Vec<FrameLight<'_>> = materials[batch.material]
+                    .lights
+                    .iter()
+                    .zip(lights.iter().zip(versions))
+                    .map(|(&l, (now, &version))| FrameLight {
+                        now,
+                        version,
+                        recorded: &lights_rt[l].recorded_instance,
+                        recorded_version: lights_rt[l].recorded_version,
+                    })
+                    .collect();
+                let reference = Outputs {
+                    ci: batch.pixels.iter().map(|&p| reference_ci[p as usize]).collect(),
+                    oi: batch.pixels.iter().map(|&p| reference_oi[p as usize]).collect(),
+                };
+                if let Some(combined) =
+                    kept.frame(&frame_lights, &reference, shade).map_err(|error| BatchError { error })?
+                {
                     let Outputs { ci, oi } = combined.outputs;
                     return Ok(Some(BatchOut { ci, oi, run: combined.run, cached: combined.cached }));
                 }
