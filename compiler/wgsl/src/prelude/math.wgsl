@@ -76,13 +76,9 @@ fn rsl_pow(x: f32, y: f32) -> f32 {
 // parts come out before anything is added, so the fraction left for exp2 is exact to ~2^-32. The products'
 // errors come from Dekker's split (`rsl_two_prod`), not `fma`: WGSL's `fma` may be unfused (lavapipe's is).
 fn rsl_pow_pos(ax: f32, y: f32) -> f32 {
-    let fr = frexp(ax);
-    var m = fr.fract;
-    var e = f32(fr.exp);
-    if (m < 0.70710677f) {
-        m = m * 2.0f;
-        e = e - 1.0f;
-    }
+    let me = rsl_mantissa(ax);
+    let m = me.x;
+    let e = me.y;
     // s = (m - 1) / (m + 1) + ds: m - 1 is exact, m + 1 = den + dden exactly.
     let num = m - 1.0f;
     let den = rsl_opaque(m + 1.0f);

@@ -88,17 +88,21 @@ fn rsl_exp2(x: f32) -> f32 {
 // (e, ln m) with x = m · 2^e and m in [√½, √2), for a finite x > 0: ln m = 2 atanh(s), s = (m - 1) / (m + 1),
 // |s| <= 0.172, the series to s^11 (truncation below 2e-11 relative).
 fn rsl_log_parts(x: f32) -> vec2f {
-    let fr = frexp(x);
-    var m = fr.fract;
-    var e = f32(fr.exp);
-    if (m < 0.70710677f) {
-        m = m * 2.0f;
-        e = e - 1.0f;
-    }
+    let me = rsl_mantissa(x);
+    let m = me.x;
     let s = (m - 1.0f) / (m + 1.0f);
     let s2 = s * s;
     let series = s2 * (1.0f / 3.0f + s2 * (1.0f / 5.0f + s2 * (1.0f / 7.0f + s2 * (1.0f / 9.0f + s2 * (1.0f / 11.0f)))));
-    return vec2f(e, 2.0f * s + 2.0f * s * series);
+    return vec2f(me.y, 2.0f * s + 2.0f * s * series);
+}
+
+// (m, e) with x = m · 2^e and m in [√½, √2), for a finite x > 0.
+fn rsl_mantissa(x: f32) -> vec2f {
+    let fr = frexp(x);
+    if (fr.fract < 0.70710677f) {
+        return vec2f(fr.fract * 2.0f, f32(fr.exp) - 1.0f);
+    }
+    return vec2f(fr.fract, f32(fr.exp));
 }
 
 // log's special values as libm's: NaN below 0, -inf at ±0, +inf at +inf.
