@@ -18,6 +18,9 @@ type NameKey = (String, Vec<PathBuf>);
 pub struct TextureCache {
     maps: Mutex<HashMap<PathBuf, Slot>>,
     resolved: Mutex<HashMap<NameKey, Result<PathBuf, TextureError>>>,
+    /// The slot of each (search path, name) already loaded: a lookup hit allocates nothing and hashes only the
+    /// name and the search path (shaders call `texture()` once per batch and lookup, with the same few names).
+    loaded: Mutex<HashMap<Vec<PathBuf>, HashMap<String, Slot>>>,
 }
 
 impl TextureCache {
@@ -40,9 +43,15 @@ impl TextureCache {
 
     /// The map `name` on `search_path`, read on first use. Concurrent first uses of one file read it once.
     pub fn get(&self, name: &str, search_path: &[PathBuf]) -> Result<Arc<TextureMap>, TextureError> {
+        let hit = lock(&self.loaded).get(search_path).and_then(|names| names.get(name)).cloned();
+        if let Some(done) = hit.as_ref().and_then(|slot| slot.get()) {
+            return done.clone();
+        }
         let path = self.resolve(name, search_path)?;
         let slot = lock(&self.maps).entry(path.clone()).or_default().clone();
-        slot.get_or_init(|| TextureMap::open(&path).map(Arc::new)).clone()
+        let result = slot.get_or_init(|| TextureMap::open(&path).map(Arc::new)).clone();
+        lock(&self.loaded).entry(search_path.to_vec()).or_default().insert(name.to_string(), slot);
+        result
     }
 
     /// Forgets the map read from `path` (after the renderer rewrote that file, e.g. a shadow map made this
@@ -50,6 +59,7 @@ impl TextureCache {
     pub fn forget(&self, path: &Path) {
         let path = std::fs::canonicalize(path).unwrap_or_else(|_| path.to_path_buf());
         lock(&self.maps).remove(&path);
+        lock(&self.loaded).clear();
     }
 
     /// The number of files loaded or being loaded.
@@ -65,6 +75,7 @@ impl TextureCache {
     pub fn clear(&self) {
         lock(&self.maps).clear();
         lock(&self.resolved).clear();
+        lock(&self.loaded).clear();
     }
 }
 
