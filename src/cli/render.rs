@@ -106,17 +106,17 @@ pub fn run(options: RenderOptions) -> i32 {
                 return 1;
             }
         };
-    if let Some(png) = &options.png {
-        if let Err(e) = render::output::write_png_preview(&fb, png) {
-            eprintln!("error[write-failed]: {e}");
-            return 1;
-        }
+    if let Some(png) = &options.png
+        && let Err(e) = render::output::write_png_preview(&fb, png)
+    {
+        eprintln!("error[write-failed]: {e}");
+        return 1;
     }
-    if let Some(dfb) = &options.dfb {
-        if let Err(e) = render::dfb::write_dfb(dfb, &loaded, &prepared, &fb) {
-            eprintln!("error[write-failed]: {e}");
-            return 1;
-        }
+    if let Some(dfb) = &options.dfb
+        && let Err(e) = render::dfb::write_dfb(dfb, &loaded, &prepared, &fb)
+    {
+        eprintln!("error[write-failed]: {e}");
+        return 1;
     }
     if !options.quiet {
         let s = &fb.stats;

@@ -86,7 +86,7 @@ pub fn run(options: SpecializeOptions) -> i32 {
         match options.emit {
             Emit::Precompute => out.push_str(&spec.precompute),
             Emit::Rerender => out.push_str(&spec.rerender),
-            Emit::RerenderWgsl => match rerender_wgsl(&spec, &options) {
+            Emit::RerenderWgsl => match rerender_wgsl(spec, &options) {
                 Ok(text) => out.push_str(&text),
                 Err(e) => {
                     eprintln!("error: the re-render program of `{name}` cannot run on a GPU:\n{e}");

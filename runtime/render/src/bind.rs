@@ -31,7 +31,7 @@ pub fn rib_to_value(param: &rib::Param, ty: Type, shader_to_current: &M44) -> Re
             return Err(format!("parameter \"{}\" is a {} in the shader; the RIB gives strings", param.name, ty));
         }
     };
-    if per == 0 || numbers.len() % per != 0 || numbers.is_empty() {
+    if per == 0 || !numbers.len().is_multiple_of(per) || numbers.is_empty() {
         return Err(format!(
             "parameter \"{}\" is a {} in the shader ({} number(s) per value); the RIB gives {}",
             param.name,
@@ -46,13 +46,13 @@ pub fn rib_to_value(param: &rib::Param, ty: Type, shader_to_current: &M44) -> Re
 
 fn one_or_array(mut items: Vec<Value>, is_array: bool, len: Option<usize>, name: &SmolStr) -> Result<Value, String> {
     if is_array {
-        if let Some(n) = len {
-            if items.len() != n {
-                return Err(format!(
-                    "parameter \"{name}\" is an array of {n} in the shader; the RIB gives {}",
-                    items.len()
-                ));
-            }
+        if let Some(n) = len
+            && items.len() != n
+        {
+            return Err(format!(
+                "parameter \"{name}\" is an array of {n} in the shader; the RIB gives {}",
+                items.len()
+            ));
         }
         return Ok(Value::Array(items));
     }

@@ -51,8 +51,10 @@ pub fn write_displays(
         write_image(&path, d.kind, &image, quantize).map_err(|e| format!("{}: {e}", d.location))?;
         written.push(Written { path, mode: d.mode.to_string() });
     }
-    if primary_override.is_some() && !scene.displays.iter().any(|d| d.primary) {
-        let path = primary_override.expect("checked").to_path_buf();
+    if let Some(path) = primary_override
+        && !scene.displays.iter().any(|d| d.primary)
+    {
+        let path = path.to_path_buf();
         let image = display_image(fb, "rgba")?;
         write_image(&path, rib::DisplayType::Exr, &image, None).map_err(|e| e.to_string())?;
         written.push(Written { path, mode: "rgba".into() });

@@ -230,13 +230,13 @@ fn aov_components(name: &str, materials: &[Material]) -> usize {
         _ => {}
     }
     for m in materials {
-        if let Some((_, inst)) = &m.surface {
-            if let Some(p) = inst.program.param(name) {
-                return match p.ty.base {
-                    hir::BaseType::Float => 1,
-                    _ => 3,
-                };
-            }
+        if let Some((_, inst)) = &m.surface
+            && let Some(p) = inst.program.param(name)
+        {
+            return match p.ty.base {
+                hir::BaseType::Float => 1,
+                _ => 3,
+            };
         }
     }
     3

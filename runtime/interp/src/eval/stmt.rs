@@ -139,10 +139,10 @@ impl Machine<'_> {
             if live.none() {
                 break Ok(());
             }
-            if let Some(step) = step {
-                if let Err(err) = self.eval(step, &live) {
-                    break Err(err);
-                }
+            if let Some(step) = step
+                && let Err(err) = self.eval(step, &live)
+            {
+                break Err(err);
             }
             iterations += 1;
             if iterations > MAX_LOOP_ITERATIONS {
