@@ -222,7 +222,13 @@ fn explain(
     out
 }
 
-pub fn run_profile(include_paths: Vec<PathBuf>, file: PathBuf, shader: Option<String>, json: bool) -> i32 {
+pub fn run_profile(
+    include_paths: Vec<PathBuf>,
+    file: PathBuf,
+    shader: Option<String>,
+    json: bool,
+    callees: analysis::CalleeBodies,
+) -> i32 {
     let (db, source) = match load_one(&include_paths, &file, true) {
         Ok(loaded) => loaded,
         Err(code) => return code,
@@ -233,7 +239,17 @@ pub fn run_profile(include_paths: Vec<PathBuf>, file: PathBuf, shader: Option<St
         Err(code) => return code,
     };
     for (loc, name, kind) in list {
-        let profile = db::shader_profile(&db, db.profile_request(loc));
+        let request = db.profile_request(loc);
+        let skipped;
+        let profile = match callees {
+            analysis::CalleeBodies::Counted => db::shader_profile(&db, request),
+            analysis::CalleeBodies::Skipped => {
+                let varying = db::shader_analysis(&db, *request.varying(&db));
+                let lighting = db::shader_analysis(&db, *request.lighting(&db));
+                skipped = analysis::profile_with(db::check_shader(&db, loc), varying, lighting, callees);
+                &skipped
+            }
+        };
         if json {
             println!("{}", serde_json::to_string(&profile_json(&name, profile)).unwrap_or_default());
         } else {

@@ -91,6 +91,11 @@ pub enum Command {
         shader: Option<String>,
         #[arg(long)]
         json: bool,
+        /// How the Varying and Dynamic columns count user functions' bodies: `counted` at every call (what the
+        /// re-render program runs), or `skipped` (call sites only: the reading that reproduces the thesis'
+        /// uberlight table; see docs/profiles.md)
+        #[arg(long, value_enum, default_value_t = CalleeBodiesArg::Counted)]
+        callee_bodies: CalleeBodiesArg,
     },
     /// Specialize the surface shaders of a file: the precompute shader, the re-render shader, or the slot layout.
     Specialize {
@@ -330,7 +335,13 @@ pub fn run(cli: Cli) -> i32 {
         Command::Verify { scene, include, edits, seed, backend, json, threads } => {
             verify::run(verify::VerifyOptions { scene, include_paths: include, edits, seed, backend, json, threads })
         }
-        Command::Profile { include, file, shader, json } => analyze::run_profile(include, file, shader, json),
+        Command::Profile { include, file, shader, json, callee_bodies } => {
+            let callees = match callee_bodies {
+                CalleeBodiesArg::Counted => analysis::CalleeBodies::Counted,
+                CalleeBodiesArg::Skipped => analysis::CalleeBodies::Skipped,
+            };
+            analyze::run_profile(include, file, shader, json, callees)
+        }
         Command::Lsp { stdio: _ } => match lsp::run_stdio() {
             Ok(()) => 0,
             Err(e) => {
@@ -359,4 +370,11 @@ pub fn run(cli: Cli) -> i32 {
             bench_analysis::run(bench_analysis::AnalysisBenchOptions { include_paths: include, files, iterations, out })
         }
     }
+}
+
+/// `relit profile --callee-bodies`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub(crate) enum CalleeBodiesArg {
+    Counted,
+    Skipped,
 }

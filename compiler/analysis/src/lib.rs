@@ -16,7 +16,7 @@ pub mod profile;
 mod result;
 pub mod seeds;
 
-pub use profile::{Counts, Profile, expr_cost, profile};
+pub use profile::{CalleeBodies, Counts, Profile, expr_cost, profile, profile_with};
 pub use result::{Analysis, CachePoint, CallContext, DefSite, Definition, NodeRef, Stats, Status, Step, Witness};
 pub use seeds::{SeedMode, SeedSet};
 

@@ -82,3 +82,18 @@ fn profiles_count_nested_helpers_per_call_path() {
         profile.complete.arithmetic
     );
 }
+
+/// `CalleeBodies::Skipped` (the thesis' reading, `relit profile --callee-bodies skipped`) leaves the helpers'
+/// bodies out of Varying and Dynamic, exactly the 3 instructions of the light-dependent path's `outer` → `inner`,
+/// and changes nothing in Complete.
+#[test]
+fn skipping_callee_bodies_leaves_out_the_helpers_work_in_the_portions() {
+    let typed = checked();
+    let lighting = analysis::analyze(&typed, &SeedSet::lighting(), Options::default());
+    let varying = analysis::analyze(&typed, &SeedSet::varying(), Options::default());
+    let counted = analysis::profile(&typed, &varying, &lighting);
+    let skipped = analysis::profile_with(&typed, &varying, &lighting, analysis::CalleeBodies::Skipped);
+    assert_eq!(skipped.complete, counted.complete);
+    assert_eq!(counted.dynamic.arithmetic - skipped.dynamic.arithmetic, 3, "{counted:?}\n{skipped:?}");
+    assert!(skipped.varying.arithmetic < counted.varying.arithmetic);
+}

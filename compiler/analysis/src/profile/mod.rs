@@ -63,9 +63,30 @@ pub struct Profile {
     pub dynamic: Counts,
 }
 
+/// How the Varying and Dynamic columns count the bodies of user functions (Complete always counts them).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum CalleeBodies {
+    /// At every call, with that call's statuses: what the re-render program runs.
+    #[default]
+    Counted,
+    /// Not at all (the call sites' arguments still count): the reading under which the thesis' uberlight and
+    /// cloud tables come out (docs/profiles.md).
+    Skipped,
+}
+
 /// Profiles `shader`: `varying` is its analysis with `SeedSet::varying()`, `dynamic` the one with the lighting
 /// seeds. The Complete column counts everything.
 pub fn profile(shader: &hir::TypedShader, varying: &Analysis, dynamic: &Analysis) -> Profile {
+    profile_with(shader, varying, dynamic, CalleeBodies::Counted)
+}
+
+/// [`profile`] with the Varying and Dynamic columns counting callee bodies as `callees` says.
+pub fn profile_with(
+    shader: &hir::TypedShader,
+    varying: &Analysis,
+    dynamic: &Analysis,
+    callees: CalleeBodies,
+) -> Profile {
     let mut cache = VaryingCache::default();
     let mut column = |analysis: Option<&Analysis>| {
         let mut walker = Walker {
@@ -76,6 +97,7 @@ pub fn profile(shader: &hir::TypedShader, varying: &Analysis, dynamic: &Analysis
             counts: Counts::default(),
             touched: false,
             calls: Vec::new(),
+            callees,
         };
         walker.shader();
         let mut counts = walker.counts;
@@ -103,6 +125,7 @@ pub fn expr_cost(shader: &hir::TypedShader, expr: ExprId) -> Counts {
         counts: Counts::default(),
         touched: false,
         calls: Vec::new(),
+        callees: CalleeBodies::Counted,
     };
     let ctx = Context { statuses: None, call_context: None, varying: Rc::default() };
     walker.expr(&ctx, expr);
@@ -180,6 +203,7 @@ struct Walker<'a, 'c> {
     touched: bool,
     /// The user functions being walked (a recursive call is not entered again).
     calls: Vec<FunctionId>,
+    callees: CalleeBodies,
 }
 
 impl<'a> Walker<'a, '_> {
@@ -432,7 +456,7 @@ impl<'a> Walker<'a, '_> {
     /// Dynamic columns (the function's joined statuses when the analysis recorded none for the call), and with the
     /// formals that receive varying arguments here taken as varying.
     fn user_call(&mut self, ctx: &Context<'a>, call: ExprId, function: FunctionId, args: &[ExprId]) {
-        if self.calls.contains(&function) {
+        if self.calls.contains(&function) || (self.callees == CalleeBodies::Skipped && self.analysis.is_some()) {
             return;
         }
         // `None` (the Complete column) stays `None`: everything in the callee counts. Otherwise the exact context
