@@ -4,9 +4,10 @@
 use texture::{TextureMap, Wrap};
 
 /// The words of the texture buffer for `maps` (in the module's `textures` order): per map 8 header words
-/// (u32 bits: texel offset, summed-area offset, width, height, channels, wrap s, wrap t, 0), then per map its
-/// texels channel by channel and per channel its summed-area table as `(hi, lo)` pairs, built in `f64` exactly
-/// as `runtime/texture/src/sat.rs` builds it.
+/// (u32 bits: texel offset, summed-area offset, width, height, channels, wrap s, wrap t, shadow block offset or
+/// 0), then per map its texels channel by channel and per channel its summed-area table as `(hi, lo)` pairs,
+/// built in `f64` exactly as `runtime/texture/src/sat.rs` builds it; for a shadow map, a block of 33 words: the
+/// depth channel's index (u32 bits), `worldToCamera` and `worldToNDC` (row-major, row-vector convention).
 pub fn pack_maps(maps: &[&TextureMap]) -> Vec<f32> {
     let u = |x: usize| f32::from_bits(x as u32);
     let wrap = |w: Wrap| match w {
@@ -42,8 +43,18 @@ pub fn pack_maps(maps: &[&TextureMap]) -> Vec<f32> {
             }
             out.extend_from_slice(&table);
         }
+        let shadow = match (map.shadow_depth_channel(), map.world_to_camera(), map.world_to_ndc()) {
+            (Some(z), Some(to_camera), Some(to_ndc)) => {
+                let at = out.len();
+                out.push(u(z));
+                out.extend_from_slice(&to_camera);
+                out.extend_from_slice(&to_ndc);
+                at
+            }
+            _ => 0,
+        };
         let modes = map.wrap_modes();
-        let header = [texels, sats, w, h, channels.len(), wrap(modes.s), wrap(modes.t), 0];
+        let header = [texels, sats, w, h, channels.len(), wrap(modes.s), wrap(modes.t), shadow];
         for (i, v) in header.into_iter().enumerate() {
             out[8 * k + i] = u(v);
         }

@@ -78,6 +78,11 @@ impl TextureMap {
         info.as_ref().map_err(|reason| TextureError::lookup(self.path(), reason.clone()))
     }
 
+    /// The index of the depth channel (`z`, or `Z`), if this is a shadow map.
+    pub fn shadow_depth_channel(&self) -> Option<usize> {
+        self.shadow_info().ok().map(|i| i.z)
+    }
+
     /// The light camera's `worldToCamera` matrix, if this is a shadow map.
     pub fn world_to_camera(&self) -> Option<M44> {
         self.shadow_info().ok().map(|i| i.world_to_camera)

@@ -55,68 +55,10 @@ impl Emitter<'_, '_> {
         if name.is_empty() {
             return refuse(self, args[0], "the map name is empty (the CPU path finds no such map)".into());
         }
-        // The option names, checked before anything is emitted.
-        let mut keys = Vec::new();
-        let mut i = 1 + ncoord;
-        while i < args.len() {
-            let Some(key) = self.const_str(args[i]) else {
-                return refuse(self, args[i], "option names must be known when the shader is compiled".into());
-            };
-            if i + 1 >= args.len() {
-                return refuse(self, args[i], format!("option \"{key}\" has no value"));
-            }
-            match key.as_str() {
-                "filter" => match self.const_str(args[i + 1]).as_deref() {
-                    Some("box") => {}
-                    Some(other) => {
-                        return refuse(
-                            self,
-                            args[i + 1],
-                            format!("filter \"{other}\" is not in the GPU path (only \"box\", the default)"),
-                        );
-                    }
-                    None => return refuse(self, args[i + 1], "the filter name must be a constant".into()),
-                },
-                "blur" | "sblur" | "tblur" | "width" | "swidth" | "twidth" | "fill" | "samples" | "bias" => {
-                    if self.ty(args[i + 1]).base != BaseType::Float || self.ty(args[i + 1]).array.is_some() {
-                        return refuse(self, args[i + 1], format!("option \"{key}\" takes a float"));
-                    }
-                }
-                other => return refuse(self, args[i], format!("unknown option \"{other}\"")),
-            }
-            keys.push((key, i + 1));
-            i += 2;
-        }
+        let first = 1 + ncoord;
         let v = self.operands(args);
+        let Some((bw, fsb)) = self.lookup_options(args, &v, first, "texture") else { return zero(ty) };
         let map = self.sh.texture_map(&name);
-        let o = self.fresh();
-        let (bw, fsb) = (format!("{o}_bw"), format!("{o}_fsb"));
-        self.line(&format!("var {bw} = vec4f(0.0f, 0.0f, 1.0f, 1.0f);"));
-        self.line(&format!("var {fsb} = vec3f(0.0f, 16.0f, 0.0f);"));
-        for (key, at) in &keys {
-            if key == "filter" {
-                continue;
-            }
-            let x = self.bind(v[*at].clone());
-            let sets: &[&str] = match key.as_str() {
-                "blur" => &["{bw}.x", "{bw}.y"],
-                "sblur" => &["{bw}.x"],
-                "tblur" => &["{bw}.y"],
-                "width" => &["{bw}.z", "{bw}.w"],
-                "swidth" => &["{bw}.z"],
-                "twidth" => &["{bw}.w"],
-                "fill" => &["{fsb}.x"],
-                "samples" => &["{fsb}.y"],
-                _ => &["{fsb}.z"],
-            };
-            for s in sets {
-                let target = s.replace("{bw}", &bw).replace("{fsb}", &fsb);
-                self.line(&format!("{target} = {x};"));
-            }
-        }
-        self.line(&format!("if (!rsl_tex_options_ok({bw}, {fsb})) {{"));
-        self.line("    rsl_err |= 8u;");
-        self.line("}");
         let pick = if nout == 1 { ".x" } else { "" };
         let lookup = |fp: &str| format!("rsl_texture({map}u, 0u, {nout}u, {fp}, {bw}, {fsb}.x){pick}");
         if overload == 2 {
@@ -161,6 +103,90 @@ impl Emitter<'_, '_> {
         self.indent -= 1;
         self.line("}");
         r
+    }
+    /// The options of a lookup (`args[first..]`, name-value pairs; `v` the operands as emitted): checked, then
+    /// emitted as the `bw` (sblur, tblur, swidth, twidth) and `fsb` (fill, samples, bias) variables whose names
+    /// are returned, with the run-time check (error bit 8). `None` when refused (reported at the argument).
+    fn lookup_options(
+        &mut self,
+        args: &[ExprId],
+        v: &[String],
+        first: usize,
+        function: &str,
+    ) -> Option<(String, String)> {
+        let refuse = |em: &mut Self, at: ExprId, why: String| {
+            em.unsupported(At::Expr(at), format!("`{function}` on the GPU: {why}"));
+        };
+        let mut keys = Vec::new();
+        let mut i = first;
+        while i < args.len() {
+            let Some(key) = self.const_str(args[i]) else {
+                refuse(self, args[i], "option names must be known when the shader is compiled".into());
+                return None;
+            };
+            if i + 1 >= args.len() {
+                refuse(self, args[i], format!("option \"{key}\" has no value"));
+                return None;
+            }
+            match key.as_str() {
+                "filter" => match self.const_str(args[i + 1]).as_deref() {
+                    Some("box") => {}
+                    Some(other) => {
+                        refuse(
+                            self,
+                            args[i + 1],
+                            format!("filter \"{other}\" is not in the GPU path (only \"box\", the default)"),
+                        );
+                        return None;
+                    }
+                    None => {
+                        refuse(self, args[i + 1], "the filter name must be a constant".into());
+                        return None;
+                    }
+                },
+                "blur" | "sblur" | "tblur" | "width" | "swidth" | "twidth" | "fill" | "samples" | "bias" => {
+                    if self.ty(args[i + 1]).base != BaseType::Float || self.ty(args[i + 1]).array.is_some() {
+                        refuse(self, args[i + 1], format!("option \"{key}\" takes a float"));
+                        return None;
+                    }
+                }
+                other => {
+                    refuse(self, args[i], format!("unknown option \"{other}\""));
+                    return None;
+                }
+            }
+            keys.push((key, i + 1));
+            i += 2;
+        }
+        let o = self.fresh();
+        let (bw, fsb) = (format!("{o}_bw"), format!("{o}_fsb"));
+        self.line(&format!("var {bw} = vec4f(0.0f, 0.0f, 1.0f, 1.0f);"));
+        self.line(&format!("var {fsb} = vec3f(0.0f, 16.0f, 0.0f);"));
+        for (key, at) in &keys {
+            if key == "filter" {
+                continue;
+            }
+            let x = self.bind(v[*at].clone());
+            let sets: &[&str] = match key.as_str() {
+                "blur" => &["{bw}.x", "{bw}.y"],
+                "sblur" => &["{bw}.x"],
+                "tblur" => &["{bw}.y"],
+                "width" => &["{bw}.z", "{bw}.w"],
+                "swidth" => &["{bw}.z"],
+                "twidth" => &["{bw}.w"],
+                "fill" => &["{fsb}.x"],
+                "samples" => &["{fsb}.y"],
+                _ => &["{fsb}.z"],
+            };
+            for s in sets {
+                let target = s.replace("{bw}", &bw).replace("{fsb}", &fsb);
+                self.line(&format!("{target} = {x};"));
+            }
+        }
+        self.line(&format!("if (!rsl_tex_options_ok({bw}, {fsb})) {{"));
+        self.line("    rsl_err |= 8u;");
+        self.line("}");
+        Some((bw, fsb))
     }
 }
 

@@ -204,3 +204,89 @@ fn rsl_texture(m: u32, first: u32, nout: u32, fp0: vec4f, bw: vec4f, fill: f32) 
     }
     return out;
 }
+
+// ---- shadow maps: a port of TextureMap::shadow (runtime/texture/src/shadow.rs) -------------------------------
+// Map m's header word 7 is its shadow block: the depth channel's index, worldToCamera, worldToNDC (16 words each,
+// row-major, p' = [p 1] · M). Points in world space; 0 lit, 1 shadowed; NaN for a non-finite point.
+
+// [p 1] · M with M at word o, in the CPU's order of operations.
+fn rsl_shadow_xform(p: vec3f, o: u32) -> vec4f {
+    var r: vec4f;
+    for (var j = 0u; j < 4u; j++) {
+        r[j] = p.x * rsl_tex[o + j] + p.y * rsl_tex[o + 4u + j] + p.z * rsl_tex[o + 8u + j] + rsl_tex[o + 12u + j];
+    }
+    return r;
+}
+
+fn rsl_shadow_hash(h0: u32) -> u32 {
+    var h = h0;
+    h ^= h >> 16u;
+    h *= 0x7FEB352Du;
+    h ^= h >> 15u;
+    h *= 0x846CA68Bu;
+    h ^= h >> 16u;
+    return h;
+}
+
+fn rsl_shadow_unit(h: u32) -> f32 {
+    return f32(h >> 8u) * (1.0f / 16777216.0f);
+}
+
+// NDC of p, and whether it is in front of the light (w > 0).
+fn rsl_shadow_ndc(p: vec3f, o: u32) -> vec3f {
+    let q = rsl_shadow_xform(p, o);
+    return vec3f(q.x / q.w, q.y / q.w, select(0.0f, 1.0f, q.w > 0.0f));
+}
+
+fn rsl_shadow(m: u32, p0: vec3f, p1: vec3f, p2: vec3f, p3: vec3f, bw: vec4f, fsb: vec3f) -> f32 {
+    let sb = rsl_tex_u(m + 7u);
+    let ps = array<vec3f, 4>(p0, p1, p2, p3);
+    var centre = vec3f(0.0f);
+    for (var k = 0u; k < 4u; k++) {
+        let p = ps[k];
+        if (!(rsl_isfinite(p.x) && rsl_isfinite(p.y) && rsl_isfinite(p.z))) {
+            return rsl_nan();
+        }
+        centre = centre + 0.25f * p;
+    }
+    let camera = rsl_shadow_xform(centre, sb + 1u);
+    let depth = camera.z / camera.w;
+    let c = rsl_shadow_ndc(centre, sb + 17u);
+    if (c.z == 0.0f) {
+        return 0.0f;
+    }
+    var corners: array<vec2f, 4>;
+    for (var k = 0u; k < 4u; k++) {
+        let q = rsl_shadow_ndc(ps[k], sb + 17u);
+        corners[k] = select(c.xy, q.xy, q.z != 0.0f);
+    }
+    let fp0 = rsl_tex_corners(corners[0], corners[1], corners[2], corners[3]);
+    let fp = vec4f(fp0.x, fp0.y, fp0.z * bw.z + 0.5f * bw.x, fp0.w * bw.w + 0.5f * bw.y);
+    let w = rsl_tex_u(m + 2u);
+    let h = rsl_tex_u(m + 3u);
+    let wf = f32(w);
+    let hf = f32(h);
+    let ds = max(fp.z, 0.5f / wf);
+    let dt = max(fp.w, 0.5f / hf);
+    let z = rsl_tex_u(m) + rsl_tex_u(sb) * w * h;
+    // Rust's round: half away from zero (samples is checked to lie in 1 ..= 256).
+    let n = u32(floor(fsb.y + 0.5f));
+    let seed = rsl_shadow_hash(bitcast<u32>(fp.x) ^ rsl_shadow_hash(bitcast<u32>(fp.y) ^ rsl_shadow_hash(n)));
+    let ox = rsl_shadow_unit(seed);
+    let oy = rsl_shadow_unit(rsl_shadow_hash(seed));
+    var shadowed = 0u;
+    for (var k = 0u; k < n; k++) {
+        let u = fract(ox + (f32(k) + 0.5f) * 0.7548777f);
+        let v = fract(oy + (f32(k) + 0.5f) * 0.5698403f);
+        let x = floor((fp.x + (2.0f * u - 1.0f) * ds) * wf);
+        let y = floor((fp.y + (2.0f * v - 1.0f) * dt) * hf);
+        if (!(x >= 0.0f && y >= 0.0f && x < wf && y < hf)) {
+            continue;
+        }
+        let stored = rsl_tex[z + u32(y) * w + u32(x)];
+        if (depth > stored + fsb.z) {
+            shadowed += 1u;
+        }
+    }
+    return f32(shadowed) / f32(n);
+}
