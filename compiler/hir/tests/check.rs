@@ -608,3 +608,15 @@ fn bodies_are_position_free_and_source_maps_point_at_the_text() {
     let cs = a.source_map.expr_at(offset).unwrap();
     assert_eq!(typed.inference.type_of(cs), (hir::Type::COLOR, hir::Detail::Varying));
 }
+
+snapshot!(
+    map_channel_or_array_element,
+    r#"
+surface maps(string name = "grid.tex"; string names[2] = {"a.tex", "b.tex"}; float i = 1) {
+    color a = color texture(name[1], s, t);
+    color b = color texture(names[i], s, t);
+    float c = shadow(names[1], P);
+    Ci = a + b + c;
+}
+"#
+);

@@ -33,9 +33,12 @@ impl Checker<'_> {
             }
         };
         let builtin = builtins::lookup(&name);
+        // `name[k]` selects channel k of the map `name` — unless `name` is an array of strings, whose element it is
+        // (`shadow(shadowmaps[i], Ps)`; a channel of that element would be `shadowmaps[i][k]`).
         if let (Some(b), Some(&first)) = (builtin, args.first())
             && CHANNEL_LOOKUPS.contains(&b.name)
             && let Expr::Index { base, index } = self.body.exprs[first].clone()
+            && !matches!(self.body.exprs[base], Expr::Var(v) if self.body.vars[v].ty.is_array())
         {
             self.body.exprs[first] = Expr::Channel { map: base, channel: index };
         }
