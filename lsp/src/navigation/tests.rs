@@ -319,7 +319,7 @@ mod scale {
     /// 50,000 lines. Ignored by default: lowering it takes half a minute in a debug build (`cargo test -p lsp
     /// --release -- --ignored --nocapture fifty` prints where the time goes).
     #[test]
-    #[ignore]
+    #[ignore = "half a minute in a debug build: hir lowering looks quadratic in chained calls (issue note)"]
     fn a_fifty_thousand_line_file() {
         big_file(4100);
     }

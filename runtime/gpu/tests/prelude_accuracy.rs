@@ -4,22 +4,10 @@
 //! a shader that amplifies the difference (a smoothstep over a degree of `atan`) moved pixels by 1e-4; this is
 //! what keeps the re-render on the GPU within 1e-5 of the CPU. Without an adapter the test prints why and passes.
 
-use std::sync::OnceLock;
+mod common;
 
+use common::context;
 use gpu::GpuContext;
-use wgpu::util::DeviceExt;
-
-fn context() -> Option<&'static GpuContext> {
-    static CTX: OnceLock<Option<GpuContext>> = OnceLock::new();
-    CTX.get_or_init(|| match GpuContext::new() {
-        Ok(ctx) => Some(ctx),
-        Err(e) => {
-            println!("skipped: {e}");
-            None
-        }
-    })
-    .as_ref()
-}
 
 /// A function under test: its WGSL call on `a` (and `b`), the CPU reference, and the ulp it may be off.
 struct Case {
@@ -32,66 +20,11 @@ struct Case {
 
 /// Runs `call` (an expression of `a` and `b`) over every argument pair in one dispatch.
 fn run_on_gpu(ctx: &GpuContext, call: &str, args: &[(f32, f32)]) -> Vec<f32> {
-    let src = format!(
-        "{}\n@compute @workgroup_size(64)\nfn main(@builtin(global_invocation_id) gid: vec3u) {{\n    \
-         rsl_n = arrayLength(&rsl_out);\n    let i = gid.x;\n    if (i >= rsl_n) {{\n        return;\n    }}\n    \
-         let a = rsl_in[2u * i];\n    let b = rsl_in[2u * i + 1u];\n    rsl_out[i] = {call};\n}}\n",
-        wgsl::prelude()
-    );
-    wgsl::validate(&src).unwrap_or_else(|e| panic!("{call}: {e}"));
-    let device = &ctx.device;
-    let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-        label: Some("prelude accuracy"),
-        source: wgpu::ShaderSource::Wgsl(src.into()),
-    });
-    let pipeline = device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
-        label: None,
-        layout: None,
-        module: &module,
-        entry_point: Some("main"),
-        compilation_options: Default::default(),
-        cache: None,
-    });
-    let words: Vec<u8> = args.iter().flat_map(|(a, b)| [a.to_le_bytes(), b.to_le_bytes()]).flatten().collect();
-    let input = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-        label: None,
-        contents: &words,
-        usage: wgpu::BufferUsages::STORAGE,
-    });
-    let size = (args.len() * 4) as u64;
-    let output = device.create_buffer(&wgpu::BufferDescriptor {
-        label: None,
-        size,
-        usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC,
-        mapped_at_creation: false,
-    });
-    let readback = device.create_buffer(&wgpu::BufferDescriptor {
-        label: None,
-        size,
-        usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
-        mapped_at_creation: false,
-    });
-    let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-        label: None,
-        layout: &pipeline.get_bind_group_layout(0),
-        entries: &[
-            wgpu::BindGroupEntry { binding: 0, resource: input.as_entire_binding() },
-            wgpu::BindGroupEntry { binding: 2, resource: output.as_entire_binding() },
-        ],
-    });
-    let mut encoder = device.create_command_encoder(&Default::default());
-    {
-        let mut pass = encoder.begin_compute_pass(&Default::default());
-        pass.set_pipeline(&pipeline);
-        pass.set_bind_group(0, &bind_group, &[]);
-        pass.dispatch_workgroups(args.len().div_ceil(64) as u32, 1, 1);
-    }
-    encoder.copy_buffer_to_buffer(&output, 0, &readback, 0, size);
-    ctx.queue.submit([encoder.finish()]);
-    readback.slice(..).map_async(wgpu::MapMode::Read, |r| r.expect("mapping the outputs"));
-    device.poll(wgpu::PollType::wait_indefinitely()).expect("waiting for the GPU");
-    let view = readback.slice(..).get_mapped_range().expect("mapped");
-    view.chunks_exact(4).map(|c| f32::from_le_bytes([c[0], c[1], c[2], c[3]])).collect()
+    let src = common::kernel_source(&format!(
+        "    let a = rsl_in[2u * i];\n    let b = rsl_in[2u * i + 1u];\n    rsl_out[i] = {call};\n"
+    ));
+    let input: Vec<f32> = args.iter().flat_map(|&(a, b)| [a, b]).collect();
+    common::run(ctx, &src, &input, None, args.len())
 }
 
 /// The distance in ulp between two finite floats (through the ordered integer line, across zero).

@@ -4,23 +4,11 @@
 //! fractions of samples, so they must be equal (a sample's texel decided differently would show as 1/n).
 //! Without an adapter the test prints why and passes.
 
-use std::sync::OnceLock;
+mod common;
 
+use common::context;
 use gpu::GpuContext;
 use texture::{TextureMap, TextureOptions};
-use wgpu::util::DeviceExt;
-
-fn context() -> Option<&'static GpuContext> {
-    static CTX: OnceLock<Option<GpuContext>> = OnceLock::new();
-    CTX.get_or_init(|| match GpuContext::new() {
-        Ok(ctx) => Some(ctx),
-        Err(e) => {
-            println!("skipped: {e}");
-            None
-        }
-    })
-    .as_ref()
-}
 
 /// A 64 × 48 depth map seen by a camera at the origin looking down +z (90° field of view): a wavy wall around
 /// depth 3, a nearer box, and a hole where nothing was hit (+inf).
@@ -65,81 +53,15 @@ fn lookups(seed: u64, n: usize) -> Vec<[[f32; 3]; 4]> {
 
 /// Runs `rsl_shadow` over `points` on the GPU with the options as WGSL constants.
 fn shadow_on_gpu(ctx: &GpuContext, map: &TextureMap, points: &[[[f32; 3]; 4]], o: &TextureOptions) -> Vec<f32> {
-    let src = format!(
-        "{}\n@compute @workgroup_size(64)\nfn main(@builtin(global_invocation_id) gid: vec3u) {{\n    \
-         rsl_n = arrayLength(&rsl_out);\n    let i = gid.x;\n    if (i >= rsl_n) {{\n        return;\n    }}\n    \
-         var p: array<vec3f, 4>;\n    for (var k = 0u; k < 4u; k++) {{\n        \
+    let src = common::kernel_source(&format!(
+        "    var p: array<vec3f, 4>;\n    for (var k = 0u; k < 4u; k++) {{\n        \
          p[k] = vec3f(rsl_in[12u * i + 3u * k], rsl_in[12u * i + 3u * k + 1u], rsl_in[12u * i + 3u * k + 2u]);\n    }}\n    \
          let bw = vec4f({:?}f, {:?}f, {:?}f, {:?}f);\n    let fsb = vec3f(0.0f, {:?}f, {:?}f);\n    \
-         rsl_out[i] = rsl_shadow(0u, p[0], p[1], p[2], p[3], bw, fsb);\n}}\n",
-        wgsl::prelude(),
-        o.sblur,
-        o.tblur,
-        o.swidth,
-        o.twidth,
-        o.samples,
-        o.bias
-    );
-    wgsl::validate(&src).unwrap_or_else(|e| panic!("{e}"));
-    let device = &ctx.device;
-    let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-        label: Some("shadow lookups"),
-        source: wgpu::ShaderSource::Wgsl(src.into()),
-    });
-    let pipeline = device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
-        label: None,
-        layout: None,
-        module: &module,
-        entry_point: Some("main"),
-        compilation_options: Default::default(),
-        cache: None,
-    });
-    let words = |v: &[f32]| -> Vec<u8> { v.iter().flat_map(|x| x.to_le_bytes()).collect() };
+         rsl_out[i] = rsl_shadow(0u, p[0], p[1], p[2], p[3], bw, fsb);\n",
+        o.sblur, o.tblur, o.swidth, o.twidth, o.samples, o.bias
+    ));
     let flat: Vec<f32> = points.iter().flatten().flatten().copied().collect();
-    let storage = |data: &[f32]| {
-        device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: None,
-            contents: &words(data),
-            usage: wgpu::BufferUsages::STORAGE,
-        })
-    };
-    let input = storage(&flat);
-    let maps = storage(&gpu::pack_maps(&[map]));
-    let size = (points.len() * 4) as u64;
-    let output = device.create_buffer(&wgpu::BufferDescriptor {
-        label: None,
-        size,
-        usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC,
-        mapped_at_creation: false,
-    });
-    let readback = device.create_buffer(&wgpu::BufferDescriptor {
-        label: None,
-        size,
-        usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
-        mapped_at_creation: false,
-    });
-    let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-        label: None,
-        layout: &pipeline.get_bind_group_layout(0),
-        entries: &[
-            wgpu::BindGroupEntry { binding: 0, resource: input.as_entire_binding() },
-            wgpu::BindGroupEntry { binding: 2, resource: output.as_entire_binding() },
-            wgpu::BindGroupEntry { binding: 3, resource: maps.as_entire_binding() },
-        ],
-    });
-    let mut encoder = device.create_command_encoder(&Default::default());
-    {
-        let mut pass = encoder.begin_compute_pass(&Default::default());
-        pass.set_pipeline(&pipeline);
-        pass.set_bind_group(0, &bind_group, &[]);
-        pass.dispatch_workgroups(points.len().div_ceil(64) as u32, 1, 1);
-    }
-    encoder.copy_buffer_to_buffer(&output, 0, &readback, 0, size);
-    ctx.queue.submit([encoder.finish()]);
-    readback.slice(..).map_async(wgpu::MapMode::Read, |r| r.expect("mapping the outputs"));
-    device.poll(wgpu::PollType::wait_indefinitely()).expect("waiting for the GPU");
-    let view = readback.slice(..).get_mapped_range().expect("mapped");
-    view.chunks_exact(4).map(|c| f32::from_le_bytes([c[0], c[1], c[2], c[3]])).collect()
+    common::run(ctx, &src, &flat, Some(&gpu::pack_maps(&[map])), points.len())
 }
 
 #[test]
