@@ -211,10 +211,18 @@ fn check_scene(rib: &Path) -> (Vec<PathBuf>, Vec<PathBuf>) {
     let scene = &parsed.scene;
 
     let display = scene.primary_display().unwrap_or_else(|| panic!("{name}: no primary Display"));
-    assert_eq!(display.kind, DisplayType::Exr, "{name}: the primary display is OpenEXR");
-    assert_eq!(display.mode, "rgba", "{name}: the primary display is rgba");
     let stem = rib.file_stem().unwrap().to_string_lossy();
-    assert_eq!(display.name, format!("{stem}.exr"), "{name}: the primary display is named after the scene");
+    if display.kind == DisplayType::Shadow {
+        // A depth pass (`tools/`): its map, named after it, is one a scene reads.
+        assert_eq!(display.mode, "z", "{name}: a shadow map stores depth");
+        assert_eq!(display.name, format!("{stem}.shd"), "{name}: the map is named after its depth pass");
+        let map = root().join("corpus/textures").join(display.name.as_str());
+        assert!(map.is_file(), "{name}: its map {} is in corpus/textures", map.display());
+    } else {
+        assert_eq!(display.kind, DisplayType::Exr, "{name}: the primary display is OpenEXR");
+        assert_eq!(display.mode, "rgba", "{name}: the primary display is rgba");
+        assert_eq!(display.name, format!("{stem}.exr"), "{name}: the primary display is named after the scene");
+    }
     assert!(!scene.primitives.is_empty(), "{name}: has geometry");
     assert!(matches!(scene.camera.projection, rib::Projection::Perspective { .. }), "{name}: perspective camera");
 

@@ -31,7 +31,13 @@ pub(crate) struct Consts {
     /// Uniform float parameters the shader never stores into, with their value for this module (the bound one,
     /// else a literal default). Only [`Fold::with_params`] reads them.
     pub params: FxHashMap<VarId, f32>,
+    /// String variables without one constant value whose every store is one of a few known strings (a formal
+    /// called with `maps[i]` and `name`): the values they can hold at run time, for map names.
+    pub candidates: FxHashMap<VarId, Vec<SmolStr>>,
 }
+
+/// The most values [`Fold::candidates`] lists for one expression.
+const MAX_CANDIDATES: usize = 16;
 
 /// A value stored into a string variable.
 enum Store {
@@ -150,6 +156,56 @@ pub(crate) fn consts(typed: &TypedShader, bindings: &Bindings) -> Consts {
             break;
         }
     }
+    arrays_and_params(typed, bindings, &stored, &mut consts);
+    // The candidates, after the arrays (an element of a known array is one of its items).
+    for _ in 0..8 {
+        let mut changed = false;
+        for (&var, values) in &stores {
+            if consts.strings.contains_key(&var) || values.is_empty() {
+                continue;
+            }
+            let fold = Fold::new(typed, &consts);
+            let mut found: Vec<SmolStr> = Vec::new();
+            let mut ok = true;
+            for value in values {
+                let s = match value {
+                    Store::Value(e) => fold.candidates(*e),
+                    Store::Empty => Some(vec![SmolStr::default()]),
+                    Store::Unknown => None,
+                };
+                match s {
+                    Some(s) => union(&mut found, s),
+                    None => ok = false,
+                }
+                if !ok || found.len() > MAX_CANDIDATES {
+                    ok = false;
+                    break;
+                }
+            }
+            if ok && consts.candidates.get(&var) != Some(&found) {
+                consts.candidates.insert(var, found);
+                changed = true;
+            }
+        }
+        if !changed {
+            break;
+        }
+    }
+    consts
+}
+
+/// Adds the values of `more` that `to` lacks, in order.
+fn union(to: &mut Vec<SmolStr>, more: Vec<SmolStr>) {
+    for s in more {
+        if !to.contains(&s) {
+            to.push(s);
+        }
+    }
+}
+
+/// The string-array parameters whose elements are all known and the guard parameters (see [`Consts`]).
+fn arrays_and_params(typed: &TypedShader, bindings: &Bindings, stored: &FxHashSet<VarId>, consts: &mut Consts) {
+    let body = &typed.body;
     for p in &body.shader.params {
         let var = &body.vars[p.var];
         if stored.contains(&p.var) {
@@ -160,7 +216,7 @@ pub(crate) fn consts(typed: &TypedShader, bindings: &Bindings) -> Consts {
                 Some((_, values)) => Some(values.clone()),
                 None => match p.default.map(|d| &body.exprs[d]) {
                     Some(Expr::Array(items)) => {
-                        let fold = Fold::new(typed, &consts);
+                        let fold = Fold::new(typed, consts);
                         items.iter().map(|i| fold.str(*i)).collect::<Option<Vec<_>>>()
                     }
                     _ => None,
@@ -174,14 +230,13 @@ pub(crate) fn consts(typed: &TypedShader, bindings: &Bindings) -> Consts {
         if var.ty == Type::FLOAT && uniform {
             let value = match bindings.floats.iter().find(|(n, _)| *n == var.name) {
                 Some((_, x)) => Some(*x),
-                None => p.default.and_then(|d| Fold::new(typed, &consts).float(d)),
+                None => p.default.and_then(|d| Fold::new(typed, consts).float(d)),
             };
             if let Some(x) = value {
                 consts.params.insert(p.var, x);
             }
         }
     }
-    consts
 }
 
 /// Folding of one shader's expressions over its [`Consts`].
@@ -264,6 +319,31 @@ impl<'a> Fold<'a> {
             },
             _ => None,
         }
+    }
+
+    /// The strings a string expression can evaluate to, when they are few and known: its constant value, an
+    /// element of a known array at any index, a variable's [`Consts::candidates`], either side of a `?:`.
+    pub fn candidates(&self, e: ExprId) -> Option<Vec<SmolStr>> {
+        if let Some(s) = self.str(e) {
+            return Some(vec![s]);
+        }
+        let body = &self.typed.body;
+        let found = match &body.exprs[e] {
+            Expr::Var(v) => self.consts.candidates.get(v)?.clone(),
+            Expr::Index { base, .. } => {
+                let Expr::Var(array) = body.exprs[*base] else { return None };
+                let mut found = Vec::new();
+                union(&mut found, self.consts.arrays.get(&array)?.clone());
+                found
+            }
+            Expr::Ternary { then_expr, else_expr, .. } => {
+                let mut found = self.candidates(*then_expr)?;
+                union(&mut found, self.candidates(*else_expr)?);
+                found
+            }
+            _ => return None,
+        };
+        (found.len() <= MAX_CANDIDATES).then_some(found)
     }
 
     /// The compile-time truth of a condition, when strings or literals (or, with parameters, guards) decide it.

@@ -63,6 +63,9 @@ pub const ERROR_BITS: &[(u32, &str)] = &[
         "a one-point texture lookup in a light whose light-loop point is not the pixel's P (the GPU evaluates \
          the lookup's coordinates at the neighbouring pixels' P for the footprint)",
     ),
+    (32, "a shadow() lookup of a map that is not a shadow map"),
+    (64, "an environment() lookup of a cube-face map (only lat-long maps are read)"),
+    (128, "a lookup of a map whose name, chosen at run time, is empty"),
 ];
 
 #[derive(Debug, Clone, PartialEq, Eq, Default)]

@@ -88,13 +88,21 @@ fn a_switch_that_is_on_keeps_the_refusal() {
     let refused = module(SWITCHED, &options).expect_err("ray tracing is reached");
     assert_eq!(refused.len(), 1, "{refused:?}");
     assert!(refused[0].reason.starts_with("`shadow` cannot run on the GPU"), "{refused:?}");
-    // A bound shadow map (not "") reaches `shadow(maps[i], …)`.
+    // A bound shadow map (not "") reaches `shadow(maps[i], …)`, whose name is chosen at run time.
     let options = Options {
         string_array_params: vec![(ShaderRef::Light(0), "maps".into(), vec!["".into(), "key.shd".into()])],
         ..Options::default()
     };
-    let refused = module(SWITCHED, &options).expect_err("the shadow map is reached");
-    assert!(refused.iter().all(|u| u.reason.starts_with("`shadow` cannot run on the GPU")), "{refused:?}");
+    let generated = module(SWITCHED, &options).expect("the map is chosen at run time among the array's names");
+    assert_eq!(generated.textures, ["key.shd"], "the empty name is no map");
+    assert!(generated.source.contains(" = RSL_NO_MAP;"), "the map is chosen at run time");
+    // A name that is not one of a few known strings stays refused.
+    let unknown = SWITCHED.replace("k *= shadow(maps[i], Ps);", "k *= shadow(concat(maps[i], \".shd\"), Ps);");
+    let refused = module(&unknown, &options).expect_err("the name is computed");
+    assert!(
+        refused.iter().any(|u| u.reason.starts_with("`shadow` on the GPU: the map name must be one of a few strings")),
+        "{refused:?}"
+    );
 }
 
 #[test]

@@ -4,10 +4,11 @@
 use texture::{TextureMap, Wrap};
 
 /// The words of the texture buffer for `maps` (in the module's `textures` order): per map 8 header words
-/// (u32 bits: texel offset, summed-area offset, width, height, channels, wrap s, wrap t, shadow block offset or
-/// 0), then per map its texels channel by channel and per channel its summed-area table as `(hi, lo)` pairs,
-/// built in `f64` exactly as `runtime/texture/src/sat.rs` builds it; for a shadow map, a block of 33 words: the
-/// depth channel's index (u32 bits), `worldToCamera` and `worldToNDC` (row-major, row-vector convention).
+/// (u32 bits: texel offset, summed-area offset, width, height, channels, wrap s, wrap t, shadow block offset,
+/// or 0, or `u32::MAX` for a cube-face environment map), then per map its texels channel by channel and per
+/// channel its summed-area table as `(hi, lo)` pairs, built in `f64` exactly as `runtime/texture/src/sat.rs`
+/// builds it; for a shadow map, a block of 33 words: the depth channel's index (u32 bits), `worldToCamera` and
+/// `worldToNDC` (row-major, row-vector convention).
 pub fn pack_maps(maps: &[&TextureMap]) -> Vec<f32> {
     let u = |x: usize| f32::from_bits(x as u32);
     let wrap = |w: Wrap| match w {
@@ -51,6 +52,7 @@ pub fn pack_maps(maps: &[&TextureMap]) -> Vec<f32> {
                 out.extend_from_slice(&to_ndc);
                 at
             }
+            _ if map.image().string_attribute("envmap") == Some("cube") => u32::MAX as usize,
             _ => 0,
         };
         let modes = map.wrap_modes();

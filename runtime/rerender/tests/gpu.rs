@@ -6,28 +6,15 @@
 //! Constant strings and `printf` in a light run on the GPU; a string only known at run time is refused.
 //! Contribution caching on the GPU: a sequence of single-light edits dispatches the edited light alone per
 //! material and still equals the CPU preview, the full render and the all-lights dispatch.
+//! Shadow and environment maps: `gpu_maps.rs`.
 //! Without an adapter the tests print why and pass (install lavapipe: mesa-vulkan-drivers, libvulkan1).
 
 mod common;
 
-use std::sync::{Arc, OnceLock};
+use std::sync::Arc;
 
+use common::gpu::{context, light_scene, verify_scene};
 use rerender::GpuContext;
-
-fn context() -> Option<Arc<GpuContext>> {
-    static CTX: OnceLock<Option<Arc<GpuContext>>> = OnceLock::new();
-    CTX.get_or_init(|| match GpuContext::new() {
-        Ok(ctx) => {
-            println!("GPU adapter: {}", ctx.adapter);
-            Some(Arc::new(ctx))
-        }
-        Err(e) => {
-            println!("skipped: {e}");
-            None
-        }
-    })
-    .clone()
-}
 
 fn verify(
     folder: &str,
@@ -165,50 +152,6 @@ light stringlight(float intensity = 1; color lightcolor = 1; point from = point 
 "#;
 
 /// A small scene: one plastic sphere lit by `light` (and an ambient light), 24 × 18 pixels.
-fn light_scene(name: &str, light: &str, light_name: &str) -> (std::path::PathBuf, std::path::PathBuf) {
-    let dir = common::temp_dir(&format!("gpu-{name}"));
-    std::fs::write(dir.join(format!("{light_name}.sl")), light).expect("light written");
-    let search: Vec<String> = std::iter::once(dir.clone())
-        .chain(common::standard_shader_path())
-        .map(|p| p.to_string_lossy().into_owned())
-        .collect();
-    let rib = format!(
-        r#"Option "searchpath" "shader" ["{}"]
-Format 24 18 1
-PixelSamples 1 1
-Projection "perspective" "fov" [40]
-Translate 0 0 4
-WorldBegin
-  LightSource "ambientlight" 1 "intensity" [0.05]
-  LightSource "{light_name}" 2 "intensity" [6] "from" [-2 2 -3]
-  Surface "plastic" "roughness" [0.2]
-  Color [0.8 0.5 0.3]
-  Sphere 1 -1 1 360
-WorldEnd
-"#,
-        search.join(":")
-    );
-    let scene = dir.join(format!("{name}.rib"));
-    std::fs::write(&scene, rib).expect("scene written");
-    (scene, dir)
-}
-
-fn verify_scene(
-    scene: &std::path::Path,
-    dir: &std::path::Path,
-    ctx: &Arc<GpuContext>,
-) -> rerender::verify::VerifyReport {
-    let options = rerender::verify::VerifyOptions {
-        scene: scene.to_path_buf(),
-        include_paths: vec![],
-        edits: 2,
-        seed: 5,
-        threads: None,
-        dfb: Some(dir.join("scene.dfb.exr")),
-        gpu: Some(ctx.clone()),
-    };
-    rerender::verify::run(&options, &common::specializer_precompute).unwrap_or_else(|e| panic!("{e}"))
-}
 
 #[test]
 fn printf_and_constant_strings_run_on_the_gpu() {
@@ -327,86 +270,4 @@ fn contribution_caching_on_the_gpu_runs_the_edited_light_alone() {
     assert_eq!(again.ci, back.ci);
     println!("worst: vs CPU {:.3e}, vs full {:.3e}, vs all lights {:.3e}", worst.0, worst.1, worst.2);
     let _ = std::fs::remove_dir_all(&dir);
-}
-
-/// A spot light that reads a shadow map with the one-point form (`shadow(name, Ps)`, its footprint from the
-/// neighbouring pixels), as production lights do.
-const SHADOW_LIGHT: &str = r#"
-light shadowkey(float intensity = 1; color lightcolor = 1; point from = point "shader" (0, 0, 0);
-                point to = point "shader" (0, 0, 1); float coneangle = 0.7; string shadowname = "";
-                float samples = 16; float blur = 0.01; float bias = 0.02;)
-{
-    uniform vector A = normalize(to - from);
-    illuminate(from, A, coneangle) {
-        float s = 0;
-        if (shadowname != "")
-            s = shadow(shadowname, Ps, "samples", samples, "blur", blur, "bias", bias);
-        Cl = (1 - s) * intensity * lightcolor / (L . L);
-    }
-}
-"#;
-
-const SHADOW_WORLD: &str = r#"
-WorldBegin
-  LightSource "ambientlight" 1 "intensity" [0.05]
-  LightSource "shadowkey" 2 "intensity" [30] "from" [0 5 0] "to" [0 0 0] "shadowname" [SHADOW]
-  Surface "plastic" "roughness" [0.2]
-  AttributeBegin
-    Translate 0 1 0
-    Sphere 0.5 -0.5 0.5 360
-  AttributeEnd
-  Polygon "P" [-4 0 -4  -4 0 4  4 0 4  4 0 -4]
-WorldEnd
-"#;
-
-/// Shadow maps on the GPU: a depth pass from the light writes `key.shd`; the beauty scene's light reads it with
-/// `shadow(name, Ps)`. Every material runs on the GPU, and the previews of light edits (moves included) equal
-/// the full renders and the CPU previews; the map visibly darkens the floor. The target of the next step: the
-/// WGSL back end does not generate `shadow()` yet (the material falls back to the CPU, so this fails). The
-/// prelude's `rsl_shadow` equals the CPU lookup by lookup (`runtime/gpu/tests/shadow.rs`), but an emitter tried
-/// end to end on lavapipe left 4 of 1,200 pixels off by a sample's weight where the sphere's self-shadowing test
-/// is borderline (bias 0.02; exact with bias 0.3): a bit of the depth or the footprint differs there.
-#[test]
-#[ignore = "shadow() is not generated for the GPU yet: see the comment above"]
-fn shadow_maps_run_on_the_gpu() {
-    let Some(ctx) = context() else { return };
-    let dir = common::temp_dir("gpu-shadow");
-    std::fs::write(dir.join("shadowkey.sl"), SHADOW_LIGHT).expect("light written");
-    let search: Vec<std::path::PathBuf> = std::iter::once(dir.clone()).chain(common::standard_shader_path()).collect();
-    let search_text: Vec<String> = search.iter().map(|p| p.to_string_lossy().into_owned()).collect();
-    let header = |view: &str| format!("Option \"searchpath\" \"shader\" [\"{}\"]\n{view}", search_text.join(":"));
-    let render = |name: &str, view: &str, shadow: &str| {
-        let rib = dir.join(format!("{name}.rib"));
-        std::fs::write(&rib, format!("{}{}", header(view), SHADOW_WORLD.replace("SHADOW", shadow))).expect("rib");
-        let mut loaded = render::load_scene(&rib, &search).expect("scene");
-        assert!(!loaded.has_errors(), "{:?} {:?}", loaded.diagnostics, loaded.shader_errors);
-        let prepared = render::Prepared::new(&mut loaded).expect("prepared");
-        let fb = render::render_frame(&prepared, &loaded.scene, Some(1), &|_, _| {}).expect("rendered");
-        let out = dir.join(if name == "depth" { "key.shd".to_string() } else { format!("{name}.exr") });
-        render::output::write_displays(&loaded.scene, prepared.trace.camera(), &fb, Some(&out)).expect("written");
-        (rib, fb)
-    };
-    // The light's view, looking down from (0, 5, 0).
-    let light_view = "Format 96 96 1\nProjection \"perspective\" \"fov\" [70]\n\
-        Transform [1 0 0 0  0 0 -1 0  0 1 0 0  0 0 5 1]\nDisplay \"key.shd\" \"shadow\" \"z\"\n";
-    render("depth", light_view, "\"\"");
-    let beauty = "Format 40 30 1\nPixelSamples 1 1\nProjection \"perspective\" \"fov\" [40]\n\
-        Transform [1 0 0 0  0 0 -1 0  0 1 0 0  0 0 6 1]\nDisplay \"beauty.exr\" \"openexr\" \"rgba\"\n";
-    let (_, unshadowed) = render("unshadowed", beauty, "\"\"");
-    let (scene, shadowed) = render("shadowed", beauty, "\"key.shd\"");
-    let darker: f32 = unshadowed.ci.iter().zip(&shadowed.ci).map(|(a, b)| a[0] - b[0]).sum();
-    assert!(darker > 1.0, "the shadow map should darken the floor (total {darker})");
-    let r = verify_scene(&scene, &dir, &ctx);
-    let _ = std::fs::remove_dir_all(&dir);
-    for f in &r.gpu_fallbacks {
-        println!("{f}");
-    }
-    assert!(r.gpu_fallbacks.is_empty(), "every material should run on the GPU");
-    let (vs_cpu, abs) = r.gpu_vs_cpu();
-    println!(
-        "shadowkey: GPU max error {:.3e} (CPU {:.3e}), GPU vs CPU {vs_cpu:.3e} (abs {abs:.3e})",
-        r.gpu_max_abs_error(),
-        r.max_abs_error()
-    );
-    assert!(r.max_abs_error() <= 1e-5 && r.gpu_max_abs_error() <= 1e-5 && vs_cpu <= 1e-5, "{:?}", r.reports);
 }

@@ -24,8 +24,9 @@ fn refusal(name: &str) -> Option<&'static str> {
              as compile-time constants)"
         }
         "concat" => "it concatenates strings that are not known when the shader is compiled",
-        "environment" | "shadow" | "textureinfo" | "bump" => {
-            "only `texture()` lookups are in the GPU path yet (environment, shadow and bump maps are not)"
+        "textureinfo" | "bump" => {
+            "only `texture()`, `shadow()` and `environment()` lookups are in the GPU path yet (bump maps and \
+             `textureinfo` are not)"
         }
         "attribute" | "option" | "rendererinfo" | "shadername" => {
             "it queries the renderer, which the GPU executor does not answer (the specializer caches such values)"
@@ -55,15 +56,19 @@ impl Emitter<'_, '_> {
             self.unsupported(At::Expr(e), format!("`{name}` cannot run on the GPU: {why}"));
             return zero(self.ty(e));
         }
-        if name == "texture" {
-            if self.sh.texture_lookups {
-                return self.texture(e, overload, args);
+        if matches!(name, "texture" | "shadow" | "environment") {
+            if !self.sh.texture_lookups {
+                self.unsupported(
+                    At::Expr(e),
+                    format!("`{name}` cannot run on the GPU: texture lookups are turned off (`RELIT_GPU_TEXTURES=0`)"),
+                );
+                return zero(self.ty(e));
             }
-            self.unsupported(
-                At::Expr(e),
-                "`texture` cannot run on the GPU: texture lookups are turned off (`RELIT_GPU_TEXTURES=0`)",
-            );
-            return zero(self.ty(e));
+            return match name {
+                "texture" => self.texture(e, overload, args),
+                "shadow" => self.shadow(e, overload, args),
+                _ => self.environment(e, overload, args),
+            };
         }
         if matches!(name, "Du" | "Dv" | "Deriv" | "area" | "calculatenormal") {
             return self.derivative(e, name, args);

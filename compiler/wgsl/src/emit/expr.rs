@@ -117,7 +117,7 @@ impl Emitter<'_, '_> {
                 }
             }
             Expr::Channel { .. } => {
-                self.unsupported(At::Expr(e), "texture channel selection: texture lookups are not in the GPU path yet");
+                self.unsupported(At::Expr(e), "channel selection of a map (`name[k]`) is not in the GPU path yet");
                 zero(self.ty(e))
             }
             &Expr::Cast { to, space, expr, .. } => {

@@ -14,6 +14,7 @@ mod expr;
 mod lights;
 mod stmt;
 mod texture;
+mod world_lookups;
 
 pub(crate) use lights::NO_LIGHT;
 pub(crate) use texture::capture_support;
@@ -279,8 +280,14 @@ impl<'s, 'a> Emitter<'s, 'a> {
         self.typed().inference.type_of(e).0
     }
 
+    /// Whether `e` may differ from point to point of the grid (what screen differences and derivatives of it
+    /// need). The checker types a user function once for all its call sites, its formals uniform unless
+    /// declared, so inside a function anything that reads a variable counts as varying: `sa_shadow(map, Ps)`
+    /// gets `Ps` as its formal `p`.
     pub fn varying(&self, e: hir::ExprId) -> bool {
-        self.typed().inference.type_of(e).1 == hir::Detail::Varying
+        let typed = self.typed();
+        typed.inference.type_of(e).1 == hir::Detail::Varying
+            || (self.function.is_some() && reads_variables(&typed.body, e))
     }
 
     pub fn global(&mut self, name: &str) -> String {
@@ -336,5 +343,13 @@ impl<'s, 'a> Emitter<'s, 'a> {
                 }
             }
         }
+    }
+}
+
+/// Whether evaluating `e` reads a variable (other than the constant `PI`).
+fn reads_variables(body: &hir::Body, e: hir::ExprId) -> bool {
+    match body.exprs[e] {
+        Expr::Var(v) => body.vars[v].kind != VarKind::Constant,
+        _ => body.children(e).into_iter().any(|c| reads_variables(body, c)),
     }
 }

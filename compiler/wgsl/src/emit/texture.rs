@@ -1,5 +1,6 @@
 //! `texture()` lookups (`runtime/interp/src/builtins/texture.rs` over `runtime/texture`): the box filter over
-//! summed-area tables in the texture buffer (`prelude/texture.wgsl`), maps named by compile-time strings.
+//! summed-area tables in the texture buffer (`prelude/texture.wgsl`), maps named by compile-time strings or by
+//! one of a few known strings chosen at run time (`Emitter::map_operand`).
 //!
 //! - **Four corners** `texture(name, s1, t1, …, s4, t4, …)`: the corners as given.
 //! - **One point** `texture(name, s, t, …)`: the interpreter builds the corners from the screen differences of
@@ -16,14 +17,15 @@
 //! - Options: `"blur" "sblur" "tblur" "width" "swidth" "twidth" "fill" "samples" "bias"`, `"filter" "box"`
 //!   (names compile-time constants; values any float expression, checked per point: error bit 8).
 
-use hir::{BaseType, Expr, ExprId};
+use hir::{BaseType, Expr, ExprId, Type};
 
 use super::Emitter;
 use crate::At;
 use crate::types::zero;
 
 /// The corner offsets of a one-point footprint, in units of the screen differences (interp's `CORNERS`).
-const CORNERS: [(&str, &str); 4] = [("-0.5f", "-0.5f"), ("0.5f", "-0.5f"), ("0.5f", "0.5f"), ("-0.5f", "0.5f")];
+pub(super) const CORNERS: [(&str, &str); 4] =
+    [("-0.5f", "-0.5f"), ("0.5f", "-0.5f"), ("0.5f", "0.5f"), ("-0.5f", "0.5f")];
 
 impl Emitter<'_, '_> {
     pub fn texture(&mut self, e: ExprId, overload: usize, args: &[ExprId]) -> String {
@@ -41,26 +43,12 @@ impl Emitter<'_, '_> {
             );
         }
         let ncoord = if overload == 1 { 2 } else { 8 };
-        let name = match self.const_str(args[0]) {
-            Some(n) => n,
-            None => {
-                let why = if matches!(self.typed().body.exprs[args[0]], Expr::Channel { .. }) {
-                    "channel selection (`name[k]`) is not in the GPU path yet"
-                } else {
-                    "the map name must be known when the shader is compiled"
-                };
-                return refuse(self, args[0], why.into());
-            }
-        };
-        if name.is_empty() {
-            return refuse(self, args[0], "the map name is empty (the CPU path finds no such map)".into());
-        }
         let first = 1 + ncoord;
-        let v = self.operands(args);
+        let Some(map) = self.map_operand("texture", args[0]) else { return zero(ty) };
+        let v = self.operands_after_map(args);
         let Some((bw, fsb)) = self.lookup_options(args, &v, first, "texture") else { return zero(ty) };
-        let map = self.sh.texture_map(&name);
         let pick = if nout == 1 { ".x" } else { "" };
-        let lookup = |fp: &str| format!("rsl_texture({map}u, 0u, {nout}u, {fp}, {bw}, {fsb}.x){pick}");
+        let lookup = |fp: &str| format!("rsl_texture({map}, 0u, {nout}u, {fp}, {bw}, {fsb}.x){pick}");
         if overload == 2 {
             let c: Vec<String> = (0..4).map(|k| format!("vec2f({}, {})", v[1 + 2 * k], v[2 + 2 * k])).collect();
             let fp = format!("rsl_tex_corners({})", c.join(", "));
@@ -80,34 +68,106 @@ impl Emitter<'_, '_> {
                     .into(),
             );
         }
-        let site = self.sh.tex_sites * 4;
-        self.sh.tex_sites += 1;
+        let c = self.bind(format!("vec2f({s}, {t})"));
+        let (r, d) = self.begin_capture(ty, std::slice::from_ref(&c));
+        let (dx, dy) = &d[0];
+        let corners: Vec<String> = CORNERS.iter().map(|(a, b)| format!("{c} + {a} * {dx} + {b} * {dy}")).collect();
+        let fp = format!("rsl_tex_corners({})", corners.join(", "));
+        self.line(&format!("{r} = {};", lookup(&fp)));
+        self.end_capture();
+        r
+    }
+
+    /// The operands of a lookup after its map (`map_operand`), indexed as `args` (the name's slot empty).
+    pub(super) fn operands_after_map(&mut self, args: &[ExprId]) -> Vec<String> {
+        let mut v = vec![String::new()];
+        v.extend(self.operands(&args[1..]));
+        v
+    }
+
+    /// The map of a lookup (argument `arg`, evaluated first): its header offset as a WGSL expression. A name
+    /// known when the shader is compiled is a literal; a name chosen at run time among a few known strings
+    /// ([`crate::consts::Fold::candidates`]: `maps[i]` of a known array, a formal called with such names) is
+    /// matched against them, the empty name selecting `RSL_NO_MAP` (error bit 128 where a lookup reaches it, as
+    /// the CPU stops there). `None` when refused (reported at the argument).
+    pub(super) fn map_operand(&mut self, function: &str, arg: ExprId) -> Option<String> {
+        let refuse = |em: &mut Self, why: &str| {
+            em.unsupported(At::Expr(arg), format!("`{function}` on the GPU: {why}"));
+            None
+        };
+        if let Some(name) = self.const_str(arg) {
+            if name.is_empty() {
+                return refuse(self, "the map name is empty (the CPU path finds no such map)");
+            }
+            return Some(format!("{}u", self.sh.texture_map(&name)));
+        }
+        let fold = crate::consts::Fold::new(self.typed(), &self.info().consts);
+        let Some(names) = fold.candidates(arg) else {
+            return refuse(
+                self,
+                if matches!(self.typed().body.exprs[arg], Expr::Channel { .. }) {
+                    "channel selection (`name[k]`) is not in the GPU path yet"
+                } else {
+                    "the map name must be one of a few strings known when the shader is compiled"
+                },
+            );
+        };
+        let value = self.expr(arg);
+        let id = self.bind(value);
+        let m = self.fresh();
+        self.line(&format!("var {m} = RSL_NO_MAP;"));
+        for name in names.iter().filter(|n| !n.is_empty()) {
+            let (k, offset) = (self.sh.intern(name), self.sh.texture_map(name));
+            self.line(&format!("if ({id} == {k}u) {{"));
+            self.line(&format!("    {m} = {offset}u;"));
+            self.line("}");
+        }
+        Some(m)
+    }
+
+    /// The capture protocol of a one-point lookup with varying coordinates in a light (see the module
+    /// documentation): each of `coords` (`vec2f` expressions, one capture site each) is recorded at the
+    /// neighbouring pixels in capture mode. Emits the result variable (returned, of type `ty`) and opens the
+    /// branch that runs at the point itself, in which the returned (∂/∂x, ∂/∂y) of each coordinate pair are
+    /// defined; the caller assigns the result there and calls [`Self::end_capture`].
+    pub(super) fn begin_capture(&mut self, ty: Type, coords: &[String]) -> (String, Vec<(String, String)>) {
+        let first = self.sh.tex_sites * 4;
+        self.sh.tex_sites += coords.len() as u32;
         self.sh.tex_lights.insert(self.me);
         let r = self.fresh();
         self.line(&format!("var {r} = {};", zero(ty)));
         self.line("if (rsl_tex_mode != 0u) {");
-        self.line(&format!("    rsl_tex_nb[{site}u + rsl_tex_dir] = vec2f({s}, {t});"));
-        self.line(&format!("    rsl_tex_ok[{site}u + rsl_tex_dir] = true;"));
+        for (k, c) in coords.iter().enumerate() {
+            let site = first + 4 * k as u32;
+            self.line(&format!("    rsl_tex_nb[{site}u + rsl_tex_dir] = {c};"));
+            self.line(&format!("    rsl_tex_ok[{site}u + rsl_tex_dir] = true;"));
+        }
         self.line("} else {");
         self.indent += 1;
         self.line("if (rsl_tex_bad) {");
         self.line("    rsl_err |= 16u;");
         self.line("}");
-        let (c, dx, dy) = (format!("{r}_c"), format!("{r}_dx"), format!("{r}_dy"));
-        self.line(&format!("let {c} = vec2f({s}, {t});"));
-        self.line(&format!("let {dx} = rsl_tex_diff({site}u, 0u, 1u, {c});"));
-        self.line(&format!("let {dy} = rsl_tex_diff({site}u, 2u, 3u, {c});"));
-        let corners: Vec<String> = CORNERS.iter().map(|(a, b)| format!("{c} + {a} * {dx} + {b} * {dy}")).collect();
-        let fp = format!("rsl_tex_corners({})", corners.join(", "));
-        self.line(&format!("{r} = {};", lookup(&fp)));
+        let mut diffs = Vec::with_capacity(coords.len());
+        for (k, c) in coords.iter().enumerate() {
+            let site = first + 4 * k as u32;
+            let (dx, dy) = (format!("{r}_dx{k}"), format!("{r}_dy{k}"));
+            self.line(&format!("let {dx} = rsl_tex_diff({site}u, 0u, 1u, {c});"));
+            self.line(&format!("let {dy} = rsl_tex_diff({site}u, 2u, 3u, {c});"));
+            diffs.push((dx, dy));
+        }
+        (r, diffs)
+    }
+
+    /// Closes the branch [`Self::begin_capture`] opened.
+    pub(super) fn end_capture(&mut self) {
         self.indent -= 1;
         self.line("}");
-        r
     }
+
     /// The options of a lookup (`args[first..]`, name-value pairs; `v` the operands as emitted): checked, then
     /// emitted as the `bw` (sblur, tblur, swidth, twidth) and `fsb` (fill, samples, bias) variables whose names
     /// are returned, with the run-time check (error bit 8). `None` when refused (reported at the argument).
-    fn lookup_options(
+    pub(super) fn lookup_options(
         &mut self,
         args: &[ExprId],
         v: &[String],

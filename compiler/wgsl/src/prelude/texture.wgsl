@@ -1,8 +1,19 @@
 // ---- texture lookups: ports of runtime/texture (map.rs, footprint.rs, wrap.rs, sat.rs) -------------------
 // rsl_tex holds every map the module names: 8 header words per map (u32 bits: texel offset, SAT offset,
-// width, height, channels, wrap s, wrap t, 0), the texels channel by channel, and per channel the summed-area
+// width, height, channels, wrap s, wrap t, shadow block offset or 0 or RSL_CUBE_MAP), the texels channel by channel, and per channel the summed-area
 // table of (width + 1) × (height + 1) corner sums as (hi, lo) f32 pairs. Wrap: 0 black, 1 clamp, 2 periodic,
 // 3 mirror.
+
+// The map of a lookup whose name, chosen at run time, is none of the module's maps (the empty name): the CPU
+// finds no such map and stops, error bit 128.
+const RSL_NO_MAP: u32 = 0xfffffff0u;
+fn rsl_no_map(m: u32) -> bool {
+    if (m == RSL_NO_MAP) {
+        rsl_err |= 128u;
+        return true;
+    }
+    return false;
+}
 
 fn rsl_tex_u(o: u32) -> u32 {
     return bitcast<u32>(rsl_tex[o]);
@@ -154,6 +165,14 @@ fn rsl_tex_options_ok(bw: vec4f, fsb: vec3f) -> bool {
 // TextureMap::texture with the box filter: channels first .. first + nout of map m (header word) over the
 // footprint fp = (s, t, ds, dt) widened by bw = (sblur, tblur, swidth, twidth); missing channels read fill.
 fn rsl_texture(m: u32, first: u32, nout: u32, fp0: vec4f, bw: vec4f, fill: f32) -> vec3f {
+    return rsl_texture_wrapped(m, first, nout, fp0, bw, fill, rsl_tex_u(m + 5u), rsl_tex_u(m + 6u));
+}
+
+// rsl_texture with the wrap modes ws, wt (the map's own, or an environment map's fixed ones).
+fn rsl_texture_wrapped(m: u32, first: u32, nout: u32, fp0: vec4f, bw: vec4f, fill: f32, ws: u32, wt: u32) -> vec3f {
+    if (rsl_no_map(m)) {
+        return vec3f(0.0f);
+    }
     var out = vec3f(fill);
     let nch = rsl_tex_u(m + 4u);
     var present = 0u;
@@ -172,8 +191,6 @@ fn rsl_texture(m: u32, first: u32, nout: u32, fp0: vec4f, bw: vec4f, fill: f32) 
     }
     let w = rsl_tex_u(m + 2u);
     let h = rsl_tex_u(m + 3u);
-    let ws = rsl_tex_u(m + 5u);
-    let wt = rsl_tex_u(m + 6u);
     let wf = f32(w);
     let hf = f32(h);
     var ds = max(fp.z, 0.5f / wf);
@@ -210,6 +227,13 @@ fn rsl_texture(m: u32, first: u32, nout: u32, fp0: vec4f, bw: vec4f, fill: f32) 
 // row-major, p' = [p 1] · M). Points in world space; 0 lit, 1 shadowed; NaN for a non-finite point.
 
 // [p 1] · M with M at word o, in the CPU's order of operations.
+// c + (dx·a + dy·b), the interpreter's one-point corner of a point or direction, rounded step by step: the sum
+// is hidden from the driver's algebra (rsl_opaque), which would otherwise fold it with c.
+fn rsl_corner3(c: vec3f, dx: vec3f, dy: vec3f, a: f32, b: f32) -> vec3f {
+    let o = dx * a + dy * b;
+    return c + vec3f(rsl_opaque(o.x), rsl_opaque(o.y), rsl_opaque(o.z));
+}
+
 fn rsl_shadow_xform(p: vec3f, o: u32) -> vec4f {
     var r: vec4f;
     for (var j = 0u; j < 4u; j++) {
@@ -239,7 +263,14 @@ fn rsl_shadow_ndc(p: vec3f, o: u32) -> vec3f {
 }
 
 fn rsl_shadow(m: u32, p0: vec3f, p1: vec3f, p2: vec3f, p3: vec3f, bw: vec4f, fsb: vec3f) -> f32 {
+    if (rsl_no_map(m)) {
+        return 0.0f;
+    }
     let sb = rsl_tex_u(m + 7u);
+    if (sb == 0u || sb == RSL_CUBE_MAP) {
+        rsl_err |= 32u;
+        return 0.0f;
+    }
     let ps = array<vec3f, 4>(p0, p1, p2, p3);
     var centre = vec3f(0.0f);
     for (var k = 0u; k < 4u; k++) {
@@ -289,4 +320,43 @@ fn rsl_shadow(m: u32, p0: vec3f, p1: vec3f, p2: vec3f, p3: vec3f, bw: vec4f, fsb
         }
     }
     return f32(shadowed) / f32(n);
+}
+
+// ---- environment maps: a port of TextureMap::environment (runtime/texture/src/environment.rs) ---------------
+// Lat-long maps only: header word 7 is RSL_CUBE_MAP for a cube-face map, which the CPU refuses (error bit 64).
+const RSL_CUBE_MAP: u32 = 0xffffffffu;
+
+// latlong_coordinates: the (s, t) of a direction; t is NaN for the zero vector.
+fn rsl_latlong(d: vec3f) -> vec2f {
+    let len = sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
+    // 0.5 / PI and 1 / PI as the CPU's f32 constants.
+    var s = rsl_atan2(d.y, d.x) * bitcast<f32>(1042479491u);
+    if (s < 0.0f) {
+        s += 1.0f;
+    }
+    let t = rsl_acos(clamp(d.z / len, -1.0f, 1.0f)) * bitcast<f32>(1050868099u);
+    return vec2f(s, select(rsl_nan(), t, len > 0.0f));
+}
+
+// environment(map, D0..D3): channels first .. first + nout of map m over the footprint of the four directions'
+// (s, t), s unwrapped across the seam, filtered with s periodic and t clamped.
+fn rsl_environment(m: u32, first: u32, nout: u32, d0: vec3f, d1: vec3f, d2: vec3f, d3: vec3f, bw: vec4f, fill: f32) -> vec3f {
+    if (rsl_no_map(m)) {
+        return vec3f(0.0f);
+    }
+    if (rsl_tex_u(m + 7u) == RSL_CUBE_MAP) {
+        rsl_err |= 64u;
+        return vec3f(0.0f);
+    }
+    var c = array<vec2f, 4>(rsl_latlong(d0), rsl_latlong(d1), rsl_latlong(d2), rsl_latlong(d3));
+    let s0 = c[0].x;
+    for (var k = 1u; k < 4u; k++) {
+        if (c[k].x - s0 > 0.5f) {
+            c[k].x -= 1.0f;
+        } else if (s0 - c[k].x > 0.5f) {
+            c[k].x += 1.0f;
+        }
+    }
+    let fp = rsl_tex_corners(c[0], c[1], c[2], c[3]);
+    return rsl_texture_wrapped(m, first, nout, fp, bw, fill, 2u, 1u);
 }
