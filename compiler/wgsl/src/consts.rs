@@ -123,75 +123,64 @@ pub(crate) fn consts(typed: &TypedShader, bindings: &Bindings) -> Consts {
             _ => {}
         }
     }
-    for _ in 0..8 {
-        let mut changed = false;
-        for (&var, values) in &stores {
-            if consts.strings.contains_key(&var) || values.is_empty() {
-                continue;
-            }
-            let fold = Fold::new(typed, &consts);
-            let mut found: Option<SmolStr> = None;
-            let mut ok = true;
-            for value in values {
-                let s = match value {
-                    Store::Value(e) => fold.str(*e),
-                    Store::Empty => Some(SmolStr::default()),
-                    Store::Unknown => None,
-                };
-                match (s, &found) {
-                    (Some(s), None) => found = Some(s),
-                    (Some(s), Some(f)) if &s == f => {}
-                    _ => {
-                        ok = false;
-                        break;
-                    }
-                }
-            }
-            if ok && let Some(s) = found {
-                consts.strings.insert(var, s);
-                changed = true;
-            }
-        }
-        if !changed {
-            break;
-        }
-    }
+    settle(typed, &stores, &mut consts, Settle::Constants);
     arrays_and_params(typed, bindings, &stored, &mut consts);
     // The candidates, after the arrays (an element of a known array is one of its items).
+    settle(typed, &stores, &mut consts, Settle::Candidates);
+    consts
+}
+
+/// What [`settle`] records.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Settle {
+    /// [`Consts::strings`]: variables whose every store is the same constant.
+    Constants,
+    /// [`Consts::candidates`]: variables whose every store is one of a few known strings.
+    Candidates,
+}
+
+/// Follows the stores of the string variables not yet constant until nothing changes (8 rounds at most; a
+/// store may read a variable settled in the same round).
+fn settle(typed: &TypedShader, stores: &FxHashMap<VarId, Vec<Store>>, consts: &mut Consts, what: Settle) {
     for _ in 0..8 {
         let mut changed = false;
-        for (&var, values) in &stores {
+        for (&var, values) in stores {
             if consts.strings.contains_key(&var) || values.is_empty() {
                 continue;
             }
-            let fold = Fold::new(typed, &consts);
-            let mut found: Vec<SmolStr> = Vec::new();
-            let mut ok = true;
-            for value in values {
-                let s = match value {
-                    Store::Value(e) => fold.candidates(*e),
-                    Store::Empty => Some(vec![SmolStr::default()]),
-                    Store::Unknown => None,
-                };
-                match s {
-                    Some(s) => union(&mut found, s),
-                    None => ok = false,
+            let Some(found) = stored_values(&Fold::new(typed, consts), values, what) else { continue };
+            changed |= match what {
+                Settle::Constants if found.len() == 1 => {
+                    consts.strings.insert(var, found[0].clone());
+                    true
                 }
-                if !ok || found.len() > MAX_CANDIDATES {
-                    ok = false;
-                    break;
-                }
-            }
-            if ok && consts.candidates.get(&var) != Some(&found) {
-                consts.candidates.insert(var, found);
-                changed = true;
-            }
+                Settle::Constants => false,
+                Settle::Candidates => consts.candidates.insert(var, found.clone()).as_ref() != Some(&found),
+            };
         }
         if !changed {
             break;
         }
     }
-    consts
+}
+
+/// The strings a variable's `stores` can leave in it, when every store is known (at most
+/// [`MAX_CANDIDATES`]).
+fn stored_values(fold: &Fold<'_>, stores: &[Store], what: Settle) -> Option<Vec<SmolStr>> {
+    let mut found = Vec::new();
+    for store in stores {
+        let values = match store {
+            Store::Value(e) if what == Settle::Constants => vec![fold.str(*e)?],
+            Store::Value(e) => fold.candidates(*e)?,
+            Store::Empty => vec![SmolStr::default()],
+            Store::Unknown => return None,
+        };
+        union(&mut found, values);
+        if found.len() > MAX_CANDIDATES || (what == Settle::Constants && found.len() > 1) {
+            return None;
+        }
+    }
+    Some(found)
 }
 
 /// Adds the values of `more` that `to` lacks, in order.
