@@ -620,3 +620,21 @@ surface maps(string name = "grid.tex"; string names[2] = {"a.tex", "b.tex"}; flo
 }
 "#
 );
+
+/// A file-level function defined again with the same formal types is an error at each later definition, pointing
+/// at the first; other names and other formals are not compared (a call lowers every definition of its name).
+#[test]
+fn a_function_defined_again_points_at_the_first_definition() {
+    let src = "float f(float x) { return x; }\nfloat g(float x) { return x; }\nfloat f(color c) { return 1; }\n\
+               float f(float y) { return y; }\nfloat g(color c) { return 2; }\nfloat f(float z) { return z; }\n\
+               surface s() { Ci = f(1) + g(2); }\n";
+    let file = syntax::parse_file(src).tree();
+    let typed = check_shader(&lower_shader(&file, 0));
+    let duplicates: Vec<_> = typed.diagnostics.iter().filter(|d| d.code == "duplicate-definition").collect();
+    // Each points at its definition's name, related to the first definition's.
+    let name_of = |def: &str| u32::try_from(src.find(def).expect("in the source") + "float ".len()).unwrap();
+    let at: Vec<(u32, u32)> =
+        duplicates.iter().map(|d| (u32::from(d.range.start()), u32::from(d.related[0].0.start()))).collect();
+    let first = name_of("float f(float x)");
+    assert_eq!(at, [(name_of("float f(float y)"), first), (name_of("float f(float z)"), first)]);
+}

@@ -316,10 +316,10 @@ mod scale {
         big_file(400);
     }
 
-    /// 50,000 lines. Ignored by default: lowering it takes half a minute in a debug build (`cargo test -p lsp
-    /// --release -- --ignored --nocapture fifty` prints where the time goes).
+    /// 50,000 lines, 4,100 functions (`cargo test -p lsp --release -- --nocapture fifty` prints where the time
+    /// goes). Lowering once looked every call's name up through every definition: 7.2 s in a release build
+    /// before, 0.13 s since.
     #[test]
-    #[ignore = "half a minute in a debug build: hir lowering looks quadratic in chained calls (issue note)"]
     fn a_fifty_thousand_line_file() {
         big_file(4100);
     }

@@ -61,6 +61,9 @@ pub(crate) struct Lowerer {
     /// Globals and constants, allocated as variables the first time they are named.
     globals: FxHashMap<SmolStr, VarId>,
     file_functions: Vec<ast::FunctionDef>,
+    /// The indices into `file_functions` of each name (a call looks its name up here, not through every
+    /// definition: a file of thousands of functions would lower in quadratic time).
+    file_functions_by_name: FxHashMap<SmolStr, Vec<usize>>,
     /// Which file-level functions have been lowered (by index into `file_functions`).
     file_function_ids: FxHashMap<usize, FunctionId>,
     /// File-level functions whose signature exists but whose body is still to lower.
@@ -74,6 +77,12 @@ pub(crate) struct Lowerer {
 
 impl Lowerer {
     fn new(file_functions: Vec<ast::FunctionDef>) -> Lowerer {
+        let mut file_functions_by_name: FxHashMap<SmolStr, Vec<usize>> = FxHashMap::default();
+        for (i, f) in file_functions.iter().enumerate() {
+            if let Some(name) = f.name() {
+                file_functions_by_name.entry(SmolStr::new(name.text())).or_default().push(i);
+            }
+        }
         let mut stmts = la_arena::Arena::new();
         let root = stmts.alloc(Stmt::Block(Box::new([])));
         let body = Body {
@@ -91,6 +100,7 @@ impl Lowerer {
             kind: ShaderKind::Surface,
             globals: FxHashMap::default(),
             file_functions,
+            file_functions_by_name,
             file_function_ids: FxHashMap::default(),
             pending: Vec::new(),
             predeclared: FxHashMap::default(),
@@ -282,13 +292,7 @@ impl Lowerer {
     /// lowered on first use.
     pub(crate) fn function_candidates(&mut self, name: &str) -> Vec<FunctionId> {
         let mut found = self.scopes.lookup_functions(name);
-        let indices: Vec<usize> = self
-            .file_functions
-            .iter()
-            .enumerate()
-            .filter(|(_, f)| f.name().is_some_and(|n| n.text() == name))
-            .map(|(i, _)| i)
-            .collect();
+        let indices = self.file_functions_by_name.get(name).cloned().unwrap_or_default();
         for i in indices {
             let id = match self.file_function_ids.get(&i) {
                 Some(&id) => id,
@@ -309,8 +313,7 @@ impl Lowerer {
 
     /// Whether a user function called `name` is visible, without lowering it.
     pub(crate) fn has_function_named(&self, name: &str) -> bool {
-        !self.scopes.lookup_functions(name).is_empty()
-            || self.file_functions.iter().any(|f| f.name().is_some_and(|n| n.text() == name))
+        !self.scopes.lookup_functions(name).is_empty() || self.file_functions_by_name.contains_key(name)
     }
 
     fn lower_pending_functions(&mut self) {
@@ -326,23 +329,28 @@ impl Lowerer {
     fn report_duplicate_file_functions(&mut self) {
         let mut ids: Vec<(usize, FunctionId)> = self.file_function_ids.iter().map(|(&i, &f)| (i, f)).collect();
         ids.sort();
-        for (n, &(_, a)) in ids.iter().enumerate() {
-            for &(_, b) in &ids[..n] {
-                if self.same_signature(a, b) {
-                    let name = self.body.functions[a].name.clone();
-                    let range = self.map.function_range(a);
-                    let first = self.map.function_range(b);
-                    self.diags.push(
-                        HirDiagnostic::error(
-                            "duplicate-definition",
-                            range,
-                            format!("function `{name}` is defined twice with the same formals"),
-                        )
-                        .with_related(first, "first defined here"),
-                    );
-                    break;
-                }
+        // Each definition against the earlier ones of its name only.
+        let mut earlier: FxHashMap<SmolStr, Vec<FunctionId>> = FxHashMap::default();
+        let mut duplicates = Vec::new();
+        for &(_, a) in &ids {
+            let same_name = earlier.entry(self.body.functions[a].name.clone()).or_default();
+            if let Some(&b) = same_name.iter().find(|&&b| self.same_signature(a, b)) {
+                duplicates.push((a, b));
             }
+            same_name.push(a);
+        }
+        for (a, b) in duplicates {
+            let name = self.body.functions[a].name.clone();
+            let range = self.map.function_range(a);
+            let first = self.map.function_range(b);
+            self.diags.push(
+                HirDiagnostic::error(
+                    "duplicate-definition",
+                    range,
+                    format!("function `{name}` is defined twice with the same formals"),
+                )
+                .with_related(first, "first defined here"),
+            );
         }
     }
 
