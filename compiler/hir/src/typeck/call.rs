@@ -54,7 +54,7 @@ impl Checker<'_> {
 
         if !candidates.is_empty() {
             if let Some(function) = self.pick_overload(&candidates, &arg_types, expected) {
-                return self.apply_user_call(e, function, args, &arg_details);
+                return self.apply_user_call(e, function, &args, &arg_details);
             }
             if builtin.is_none() {
                 let range = self.range(e);
@@ -150,7 +150,7 @@ impl Checker<'_> {
         &mut self,
         e: ExprId,
         function: FunctionId,
-        args: Box<[ExprId]>,
+        args: &[ExprId],
         arg_details: &[Detail],
     ) -> (Type, Detail) {
         let f = self.body.functions[function].clone();

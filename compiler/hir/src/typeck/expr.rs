@@ -102,13 +102,13 @@ impl Checker<'_> {
                 self.body.exprs[e] = Expr::Cast { to, space, expr, implicit };
                 self.record(e, to, detail.join(space_detail))
             }
-            Expr::Construct { to, space, args } => self.infer_construct(e, to, space, args),
+            Expr::Construct { to, space, args } => self.infer_construct(e, to, space, &args),
             Expr::Tuple(items) => match expected {
                 Some(ty)
                     if !ty.is_array()
                         && (ty.base.is_triple() || matches!(ty.base, BaseType::Color | BaseType::Matrix)) =>
                 {
-                    self.infer_construct(e, ty.base, None, items)
+                    self.infer_construct(e, ty.base, None, &items)
                 }
                 _ => {
                     for item in items.iter() {
@@ -124,7 +124,7 @@ impl Checker<'_> {
                     self.record(e, Type::ERROR, Detail::Uniform)
                 }
             },
-            Expr::Array(items) => self.infer_array(e, items, expected),
+            Expr::Array(items) => self.infer_array(e, &items, expected),
         }
     }
 
@@ -341,13 +341,7 @@ impl Checker<'_> {
         init
     }
 
-    fn infer_construct(
-        &mut self,
-        e: ExprId,
-        to: BaseType,
-        space: Option<ExprId>,
-        args: Box<[ExprId]>,
-    ) -> (Type, Detail) {
+    fn infer_construct(&mut self, e: ExprId, to: BaseType, space: Option<ExprId>, args: &[ExprId]) -> (Type, Detail) {
         let ty = Type::scalar(to);
         let space_detail = self.check_space(space, ty);
         let wanted: &[usize] = match to {
@@ -375,7 +369,7 @@ impl Checker<'_> {
         self.record(e, ty, detail)
     }
 
-    fn infer_array(&mut self, e: ExprId, items: Box<[ExprId]>, expected: Option<Type>) -> (Type, Detail) {
+    fn infer_array(&mut self, e: ExprId, items: &[ExprId], expected: Option<Type>) -> (Type, Detail) {
         let count = u32::try_from(items.len()).unwrap_or(u32::MAX);
         let element = match expected {
             Some(ty) if ty.is_array() => Some(ty.element()),
