@@ -14,11 +14,12 @@ use crate::wrap::{Wrap, WrapModes};
 pub fn latlong_coordinates(dir: V3) -> [f32; 2] {
     let [x, y, z] = dir;
     let len = (x * x + y * y + z * z).sqrt();
-    let mut s = y.atan2(x) * (0.5 / std::f32::consts::PI);
+    // The prelude's atan2 and acos (`arc.rs`), so that the GPU computes the same coordinates.
+    let mut s = crate::arc::atan2(y, x) * (0.5 / std::f32::consts::PI);
     if s < 0.0 {
         s += 1.0;
     }
-    let t = (z / len).clamp(-1.0, 1.0).acos() * std::f32::consts::FRAC_1_PI;
+    let t = crate::arc::acos((z / len).clamp(-1.0, 1.0)) * std::f32::consts::FRAC_1_PI;
     [s, if len > 0.0 { t } else { f32::NAN }]
 }
 

@@ -58,6 +58,7 @@
 //! - Lookups are `f32` with fixed loop bounds (≤ 36 blocks of ≤ 64 texels for the box, 2 × 49 bilinear taps
 //!   for the gaussian, ≤ 256 shadow samples), deterministic, and independent of thread count.
 
+mod arc;
 mod cache;
 mod environment;
 mod error;

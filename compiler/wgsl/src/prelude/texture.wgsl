@@ -201,10 +201,12 @@ fn rsl_texture_wrapped(m: u32, first: u32, nout: u32, fp0: vec4f, bw: vec4f, fil
     if (wt >= 2u) {
         dt = min(dt, 0.5f);
     }
-    let x0 = (fp.x - ds) * wf;
-    let x1 = (fp.x + ds) * wf;
-    let y0 = (fp.y - dt) * hf;
-    let y1 = (fp.y + dt) * hf;
+    // Opaque to the driver's algebra, which would otherwise simplify x1 - x0 = (s + ds)·w - (s - ds)·w (the
+    // area, the repeating modes' interval) to 2·ds·w, rounded differently from the CPU.
+    let x0 = rsl_opaque((fp.x - ds) * wf);
+    let x1 = rsl_opaque((fp.x + ds) * wf);
+    let y0 = rsl_opaque((fp.y - dt) * hf);
+    let y1 = rsl_opaque((fp.y + dt) * hf);
     var rx = rsl_runs(x0, x1, w, ws);
     var ry = rsl_runs(y0, y1, h, wt);
     let area = (x1 - x0) * (y1 - y0);
@@ -226,7 +228,6 @@ fn rsl_texture_wrapped(m: u32, first: u32, nout: u32, fp0: vec4f, bw: vec4f, fil
 // Map m's header word 7 is its shadow block: the depth channel's index, worldToCamera, worldToNDC (16 words each,
 // row-major, p' = [p 1] · M). Points in world space; 0 lit, 1 shadowed; NaN for a non-finite point.
 
-// [p 1] · M with M at word o, in the CPU's order of operations.
 // c + (dx·a + dy·b), the interpreter's one-point corner of a point or direction, rounded step by step: the sum
 // is hidden from the driver's algebra (rsl_opaque), which would otherwise fold it with c.
 fn rsl_corner3(c: vec3f, dx: vec3f, dy: vec3f, a: f32, b: f32) -> vec3f {
@@ -234,6 +235,7 @@ fn rsl_corner3(c: vec3f, dx: vec3f, dy: vec3f, a: f32, b: f32) -> vec3f {
     return c + vec3f(rsl_opaque(o.x), rsl_opaque(o.y), rsl_opaque(o.z));
 }
 
+// [p 1] · M with M at word o, in the CPU's order of operations.
 fn rsl_shadow_xform(p: vec3f, o: u32) -> vec4f {
     var r: vec4f;
     for (var j = 0u; j < 4u; j++) {

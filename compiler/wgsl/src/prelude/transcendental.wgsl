@@ -234,7 +234,9 @@ fn rsl_tan(x: f32) -> f32 {
 }
 
 // atan of t in [0, 1]: above tan(π/8), π/4 + atan((t - 1) / (t + 1)); the series to u^23 on |u| <= tan(π/8)
-// (truncation below 3e-11 relative).
+// (truncation below 3e-11 relative). The constants' low parts are added first, kept from the driver's
+// reassociation (`rsl_opaque`: lavapipe folded hi + lo into one constant, an ulp off in a fifth of the cases):
+// runtime/texture/src/arc.rs computes these the same way on the CPU for lat-long coordinates, bit for bit.
 fn rsl_atan_unit(t: f32) -> f32 {
     var u = t;
     let shifted = t > 0.41421357f;
@@ -255,7 +257,7 @@ fn rsl_atan_unit(t: f32) -> f32 {
     p = -1.0f / 3.0f + u2 * p;
     let a = u + u * (u2 * p);
     if (shifted) {
-        return RSL_PIO4_HI + (a + RSL_PIO4_LO);
+        return RSL_PIO4_HI + rsl_opaque(a + RSL_PIO4_LO);
     }
     return a;
 }
@@ -263,7 +265,7 @@ fn rsl_atan_unit(t: f32) -> f32 {
 // atan of a ≥ 0 (+inf included).
 fn rsl_atan_pos(a: f32) -> f32 {
     if (a > 1.0f) {
-        return RSL_PIO2_HI - (rsl_atan_unit(1.0f / a) - RSL_PIO2_LO);
+        return RSL_PIO2_HI - rsl_opaque(rsl_atan_unit(1.0f / a) - RSL_PIO2_LO);
     }
     return rsl_atan_unit(a);
 }
@@ -296,12 +298,12 @@ fn rsl_atan2(y: f32, x: f32) -> f32 {
     } else {
         var a: f32;
         if (ay > ax) {
-            a = RSL_PIO2_HI - (rsl_atan_unit(ax / ay) - RSL_PIO2_LO);
+            a = RSL_PIO2_HI - rsl_opaque(rsl_atan_unit(ax / ay) - RSL_PIO2_LO);
         } else {
             a = rsl_atan_unit(ay / ax);
         }
         if (negx) {
-            a = RSL_PI_HI - (a - RSL_PI_LO);
+            a = RSL_PI_HI - rsl_opaque(a - RSL_PI_LO);
         }
         r = a;
     }
