@@ -66,6 +66,10 @@ pub const ERROR_BITS: &[(u32, &str)] = &[
     (32, "a shadow() lookup of a map that is not a shadow map"),
     (64, "an environment() lookup of a cube-face map (only lat-long maps are read)"),
     (128, "a lookup of a map whose name, chosen at run time, is empty"),
+    (
+        256,
+        "a map channel that is not a channel number (negative, 65536 or more, NaN), or a channel of a shadow map other than 0",
+    ),
 ];
 
 #[derive(Debug, Clone, PartialEq, Eq, Default)]

@@ -127,7 +127,8 @@ fn shadow_maps_chosen_at_run_time_in_a_function() {
 }
 
 /// A light that colours its light by a lat-long environment map looked up along `L` (one-direction form, the
-/// footprint from the neighbouring pixels' directions) and along `-L` in a float context.
+/// footprint from the neighbouring pixels' directions) and along `-L` in a float context, channel 2 selected
+/// (`envname[2]`: the blue channel).
 const ENVIRONMENT_LIGHT: &str = r#"
 light envkey(float intensity = 1; point from = point "shader" (0, 0, 0); string envname = "ENVMAP"; float blur = 0;)
 {
@@ -136,7 +137,7 @@ light envkey(float intensity = 1; point from = point "shader" (0, 0, 0); string 
         float a = 0;
         if (envname != "") {
             e = color environment(envname, L, "blur", blur);
-            a = environment(envname, -L);
+            a = environment(envname[2], -L);
         }
         Cl = intensity * (e + a) / (L . L);
     }

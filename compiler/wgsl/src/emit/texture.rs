@@ -44,11 +44,11 @@ impl Emitter<'_, '_> {
         }
         let ncoord = if overload == 1 { 2 } else { 8 };
         let first = 1 + ncoord;
-        let Some(map) = self.map_operand("texture", args[0]) else { return zero(ty) };
+        let Some((map, channel)) = self.map_operand("texture", args[0]) else { return zero(ty) };
         let v = self.operands_after_map(args);
         let Some((bw, fsb)) = self.lookup_options(args, &v, first, "texture") else { return zero(ty) };
         let pick = if nout == 1 { ".x" } else { "" };
-        let lookup = |fp: &str| format!("rsl_texture({map}, 0u, {nout}u, {fp}, {bw}, {fsb}.x){pick}");
+        let lookup = |fp: &str| format!("rsl_texture({map}, {channel}, {nout}u, {fp}, {bw}, {fsb}.x){pick}");
         if overload == 2 {
             let c: Vec<String> = (0..4).map(|k| format!("vec2f({}, {})", v[1 + 2 * k], v[2 + 2 * k])).collect();
             let fp = format!("rsl_tex_corners({})", c.join(", "));
@@ -85,12 +85,35 @@ impl Emitter<'_, '_> {
         v
     }
 
-    /// The map of a lookup (argument `arg`, evaluated first): its header offset as a WGSL expression. A name
-    /// known when the shader is compiled is a literal; a name chosen at run time among a few known strings
-    /// ([`crate::consts::Fold::candidates`]: `maps[i]` of a known array, a formal called with such names) is
-    /// matched against them, the empty name selecting `RSL_NO_MAP` (error bit 128 where a lookup reaches it, as
-    /// the CPU stops there). `None` when refused (reported at the argument).
-    pub(super) fn map_operand(&mut self, function: &str, arg: ExprId) -> Option<String> {
+    /// The map of a lookup (argument `arg`, evaluated first): its header offset and its first channel as WGSL
+    /// expressions. A name known when the shader is compiled is a literal; a name chosen at run time among a
+    /// few known strings ([`crate::consts::Fold::candidates`]: `maps[i]` of a known array, a formal called with
+    /// such names) is matched against them, the empty name selecting `RSL_NO_MAP` (error bit 128 where a lookup
+    /// reaches it, as the CPU stops there). A channel selection `name[k]` gives the first channel, checked as
+    /// the CPU checks it (error bit 256). `None` when refused (reported at the argument).
+    pub(super) fn map_operand(&mut self, function: &str, arg: ExprId) -> Option<(String, String)> {
+        let (name_arg, channel) = match self.typed().body.exprs[arg] {
+            Expr::Channel { map, channel } => (map, Some(channel)),
+            _ => (arg, None),
+        };
+        let map = self.map_name(function, name_arg)?;
+        let first = match channel {
+            None => "0u".to_string(),
+            Some(c) => {
+                let value = self.expr(c);
+                let c = self.bind(value);
+                let ok = format!("{c} >= 0.0f && {c} < 65536.0f");
+                self.line(&format!("if (!({ok})) {{"));
+                self.line("    rsl_err |= 256u;");
+                self.line("}");
+                self.bind(format!("select(0u, u32({c}), {ok})"))
+            }
+        };
+        Some((map, first))
+    }
+
+    /// The header offset of the map named by `arg` (see [`Self::map_operand`]).
+    fn map_name(&mut self, function: &str, arg: ExprId) -> Option<String> {
         let refuse = |em: &mut Self, why: &str| {
             em.unsupported(At::Expr(arg), format!("`{function}` on the GPU: {why}"));
             None
@@ -103,14 +126,7 @@ impl Emitter<'_, '_> {
         }
         let fold = crate::consts::Fold::new(self.typed(), &self.info().consts);
         let Some(names) = fold.candidates(arg) else {
-            return refuse(
-                self,
-                if matches!(self.typed().body.exprs[arg], Expr::Channel { .. }) {
-                    "channel selection (`name[k]`) is not in the GPU path yet"
-                } else {
-                    "the map name must be one of a few strings known when the shader is compiled"
-                },
-            );
+            return refuse(self, "the map name must be one of a few strings known when the shader is compiled");
         };
         let value = self.expr(arg);
         let id = self.bind(value);

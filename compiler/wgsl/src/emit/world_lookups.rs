@@ -63,7 +63,13 @@ impl Emitter<'_, '_> {
             return zero(ty);
         }
         let first = if overload == 0 { 2 } else { 5 };
-        let Some(map) = self.map_operand(function, args[0]) else { return zero(ty) };
+        let Some((map, channel)) = self.map_operand(function, args[0]) else { return zero(ty) };
+        if kind == Kind::Shadow && channel != "0u" {
+            // TextureMap::shadow: a shadow map has one depth channel.
+            self.line(&format!("if ({channel} != 0u) {{"));
+            self.line("    rsl_err |= 256u;");
+            self.line("}");
+        }
         let v = self.operands_after_map(args);
         let Some((bw, fsb)) = self.lookup_options(args, &v, first, function) else { return zero(ty) };
         // Points go to world space with the "world" space's from-current matrix; directions without translation.
@@ -82,7 +88,7 @@ impl Emitter<'_, '_> {
                 }
                 Kind::Environment => {
                     let pick = if nout == 1 { ".x" } else { "" };
-                    format!("rsl_environment({map}, 0u, {nout}u, {}, {bw}, {fsb}.x){pick}", c.join(", "))
+                    format!("rsl_environment({map}, {channel}, {nout}u, {}, {bw}, {fsb}.x){pick}", c.join(", "))
                 }
             }
         };
