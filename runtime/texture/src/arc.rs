@@ -4,9 +4,9 @@
 //! not the same ulp), a direction could land on either side of a texel edge and a sharp map's lookup differ by
 //! 1e-5; with one algorithm on both sides the coordinates are the same bits.
 
-const PIO2_HI: f32 = 1.570_796_4;
+const PIO2_HI: f32 = std::f32::consts::FRAC_PI_2;
 const PIO2_LO: f32 = -4.371_139e-8;
-const PIO4_HI: f32 = 0.785_398_2;
+const PIO4_HI: f32 = std::f32::consts::FRAC_PI_4;
 const PIO4_LO: f32 = -2.185_569_4e-8;
 const PI_HI: f32 = std::f32::consts::PI;
 const PI_LO: f32 = -8.742_278e-8;
@@ -71,5 +71,7 @@ mod tests {
         assert_eq!(super::atan2(0.0, -1.0), std::f32::consts::PI);
         assert_eq!(super::atan2(-0.0, 1.0).to_bits(), (-0.0f32).to_bits());
         assert!(super::acos(1.5).is_nan());
+        // The prelude's constants (RSL_PIO2_HI = 1.5707964f, RSL_PIO4_HI = 0.7853982f) are these bits.
+        assert_eq!((super::PIO2_HI.to_bits(), super::PIO4_HI.to_bits()), (0x3fc9_0fdb, 0x3f49_0fdb));
     }
 }
