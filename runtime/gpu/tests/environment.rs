@@ -90,8 +90,11 @@ fn environment_lookups_match_the_cpu() {
             map.environment(0, d, options, &mut cpu).expect("a lookup");
             for c in 0..3 {
                 let g = gpu[3 * k + c];
-                let same = g.to_bits() == cpu[c].to_bits() || (g.is_nan() && cpu[c].is_nan());
-                assert!(same, "directions {d:?}, options {options:?}, channel {c}: GPU {g}, CPU {}", cpu[c]);
+                assert!(
+                    common::same_bits(g, cpu[c]),
+                    "directions {d:?}, options {options:?}, channel {c}: GPU {g}, CPU {}",
+                    cpu[c]
+                );
             }
         }
         println!("{options:?}: {} lookups, GPU = CPU", dirs.len());
@@ -141,7 +144,7 @@ fn lat_long_coordinates_are_the_same_bits() {
     for (k, d) in dirs.iter().enumerate() {
         let cpu = texture::latlong_coordinates(*d);
         for c in 0..2 {
-            if cpu[c].to_bits() != gpu[2 * k + c].to_bits() && !(cpu[c].is_nan() && gpu[2 * k + c].is_nan()) {
+            if !common::same_bits(gpu[2 * k + c], cpu[c]) {
                 differ.push((*d, c, cpu[c], gpu[2 * k + c]));
             }
         }

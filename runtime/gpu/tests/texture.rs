@@ -74,8 +74,11 @@ fn texture_lookups_match_the_cpu_in_every_wrap_mode() {
                 map.texture(0, fp, options, &mut cpu).expect("a lookup");
                 for c in 0..3 {
                     let g = gpu[3 * k + c];
-                    let same = g.to_bits() == cpu[c].to_bits() || (g.is_nan() && cpu[c].is_nan());
-                    assert!(same, "{wrap}, footprint {fp:?}, {options:?}, channel {c}: GPU {g}, CPU {}", cpu[c]);
+                    assert!(
+                        common::same_bits(g, cpu[c]),
+                        "{wrap}, footprint {fp:?}, {options:?}, channel {c}: GPU {g}, CPU {}",
+                        cpu[c]
+                    );
                 }
             }
             println!("{wrap}: {} lookups, GPU = CPU", fps.len());

@@ -340,18 +340,22 @@ impl Lowerer {
             same_name.push(a);
         }
         for (a, b) in duplicates {
-            let name = self.body.functions[a].name.clone();
-            let range = self.map.function_range(a);
-            let first = self.map.function_range(b);
-            self.diags.push(
-                HirDiagnostic::error(
-                    "duplicate-definition",
-                    range,
-                    format!("function `{name}` is defined twice with the same formals"),
-                )
-                .with_related(first, "first defined here"),
-            );
+            self.report_duplicate_function(a, b);
         }
+    }
+
+    /// `again` has the name and formal types of `first`, defined before it.
+    fn report_duplicate_function(&mut self, again: FunctionId, first: FunctionId) {
+        let name = self.body.functions[again].name.clone();
+        let (range, first) = (self.map.function_range(again), self.map.function_range(first));
+        self.diags.push(
+            HirDiagnostic::error(
+                "duplicate-definition",
+                range,
+                format!("function `{name}` is defined twice with the same formals"),
+            )
+            .with_related(first, "first defined here"),
+        );
     }
 
     pub(crate) fn same_signature(&self, a: FunctionId, b: FunctionId) -> bool {
@@ -370,16 +374,7 @@ impl Lowerer {
                 let duplicate =
                     self.scopes.local_functions(&name).iter().copied().find(|&other| self.same_signature(id, other));
                 if let Some(other) = duplicate {
-                    let range = self.map.function_range(id);
-                    let first = self.map.function_range(other);
-                    self.diags.push(
-                        HirDiagnostic::error(
-                            "duplicate-definition",
-                            range,
-                            format!("function `{name}` is defined twice with the same formals"),
-                        )
-                        .with_related(first, "first defined here"),
-                    );
+                    self.report_duplicate_function(id, other);
                 }
                 self.scopes.declare_function(name, id);
                 self.predeclared.insert(def.syntax().text_range(), id);

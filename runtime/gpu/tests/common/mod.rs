@@ -95,3 +95,9 @@ pub fn run(ctx: &GpuContext, source: &str, input: &[f32], textures: Option<&[f32
     let view = readback.slice(..).get_mapped_range().expect("mapped");
     view.chunks_exact(4).map(|c| f32::from_le_bytes([c[0], c[1], c[2], c[3]])).collect()
 }
+
+/// Whether a GPU answer is the CPU's: the same bits, or both NaN.
+#[allow(dead_code, reason = "shared by the test binaries that compare lookups bit for bit, not by all")]
+pub fn same_bits(gpu: f32, cpu: f32) -> bool {
+    gpu.to_bits() == cpu.to_bits() || (gpu.is_nan() && cpu.is_nan())
+}
